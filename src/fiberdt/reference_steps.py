@@ -1,0 +1,38 @@
+"""The published time-step formulas the study calls the "current methods"
+(SPEC.md section 2). None of them knows about bond damping."""
+
+from __future__ import annotations
+
+import math
+
+from .material import Material
+
+
+def rayleigh_step(material: Material, youngs_modulus: float) -> float:
+    """Rayleigh-wave step ``pi r sqrt(rho / G) / (0.1631 nu + 0.8766)``."""
+    shear = material.shear_modulus(youngs_modulus)
+    return (
+        math.pi
+        * material.radius
+        * math.sqrt(material.density / shear)
+        / (0.1631 * material.poisson + 0.8766)
+    )
+
+
+def hertz_step(material: Material, youngs_modulus: float, impact_velocity: float) -> float:
+    """Hertz contact step ``2.87 (M^2 / (r E^2 v))^(1/5)`` of two equal spheres
+    meeting at ``impact_velocity``, with effective mass, radius and modulus."""
+    if not impact_velocity > 0:
+        raise ValueError(f"impact velocity must be > 0, got {impact_velocity!r}")
+    mass_eff = material.mass / 2.0
+    radius_eff = material.radius / 2.0
+    modulus_eff = youngs_modulus / (2.0 * (1.0 - material.poisson**2))
+    return 2.87 * (mass_eff**2 / (radius_eff * modulus_eff**2 * impact_velocity)) ** 0.2
+
+
+def guo_step(material: Material, youngs_modulus: float) -> float:
+    """Guo's undamped bonded step, ``sqrt(m / (K_n A_b))``: one over the axial
+    bond frequency. For ``r_b = r`` this is the published
+    ``0.8165 l_b sqrt(rho / E)``; it is also the ``N -> infinity`` critical step
+    of the undamped velocity-Verlet chain, which makes it the natural scale."""
+    return 1.0 / material.bond_frequency(youngs_modulus)

@@ -1,0 +1,151 @@
+"""The study's regression ``dt = dt_Guo / (1 + alpha beta)`` (SPEC.md section 8).
+
+Two fits, both with statsmodels:
+
+* ``linearized``: ``dt_Guo / dt - 1 = alpha beta``, OLS without intercept;
+* ``nonlinear``: least squares on ``dt / dt_Guo = 1 / (1 + alpha beta)`` by
+  Gauss-Newton, each step an OLS of the residual on the model's derivative;
+  at convergence that OLS gives the usual asymptotic standard error of alpha.
+
+Points with ``dt = 0`` (undamped Euler, unstable at any step) contradict the
+model's ``dt = dt_Guo`` at ``beta = 0``, cannot enter the linearised fit, and
+carry no information on alpha in the nonlinear one (the model's derivative
+vanishes at ``beta = 0``): both fits leave them out and count them in
+``n_excluded``. Adjusted R^2 follows statsmodels' convention for models
+without intercept (uncentered) in both fits, so the two are comparable.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+import statsmodels.api as sm
+from scipy import stats
+
+FITS = ("linearized", "nonlinear")
+
+ALPHA_COLUMNS = [
+    "method",
+    "scheme",
+    "n_particles",
+    "damping_mass",
+    "fit",
+    "alpha",
+    "se",
+    "ci_low",
+    "ci_high",
+    "adj_r2",
+    "n_points",
+    "n_excluded",
+]
+
+
+@dataclass(frozen=True)
+class AlphaFit:
+    fit: str
+    alpha: float
+    se: float
+    ci_low: float
+    ci_high: float
+    adj_r2: float
+    n_points: int
+    n_excluded: int
+
+
+def model_ratio(alpha: float, beta) -> np.ndarray:
+    """``dt / dt_Guo`` of the model."""
+    return 1.0 / (1.0 + alpha * np.asarray(beta, dtype=float))
+
+
+def _usable(beta, ratio) -> tuple[np.ndarray, np.ndarray, int]:
+    beta = np.asarray(beta, dtype=float)
+    ratio = np.asarray(ratio, dtype=float)
+    keep = np.isfinite(ratio) & (ratio > 0)
+    return beta[keep], ratio[keep], int((~keep).sum())
+
+
+def _uncentered_adj_r2(observed: np.ndarray, residual: np.ndarray, n_params: int = 1) -> float:
+    n = observed.size
+    r2 = 1.0 - float(residual @ residual) / float(observed @ observed)
+    return 1.0 - (n / (n - n_params)) * (1.0 - r2)
+
+
+def _interval(alpha: float, se: float, df: int, confidence: float) -> tuple[float, float]:
+    t = stats.t.ppf(0.5 + confidence / 2.0, df)
+    return alpha - t * se, alpha + t * se
+
+
+def fit_linearized(beta, ratio, confidence: float = 0.95) -> AlphaFit:
+    beta, ratio, excluded = _usable(beta, ratio)
+    _require_points(beta)
+    y = 1.0 / ratio - 1.0
+    result = sm.OLS(y, beta[:, None], hasconst=False).fit()
+    alpha, se = float(result.params[0]), float(result.bse[0])
+    low, high = result.conf_int(alpha=1.0 - confidence)[0]
+    return AlphaFit("linearized", alpha, se, float(low), float(high), float(result.rsquared_adj), beta.size, excluded)
+
+
+def fit_nonlinear(beta, ratio, confidence: float = 0.95, *, max_iterations: int = 100) -> AlphaFit:
+    beta, ratio, excluded = _usable(beta, ratio)
+    _require_points(beta)
+    alpha = max(fit_linearized(beta, ratio).alpha, 0.0)
+    for _ in range(max_iterations):
+        predicted = model_ratio(alpha, beta)
+        jacobian = -beta * predicted**2
+        step = sm.OLS(ratio - predicted, jacobian[:, None], hasconst=False).fit()
+        delta = float(step.params[0])
+        alpha += delta
+        if abs(delta) <= 1e-13 * max(abs(alpha), 1e-300):
+            break
+    else:
+        raise RuntimeError(f"nonlinear fit did not converge in {max_iterations} iterations")
+    predicted = model_ratio(alpha, beta)
+    residual = ratio - predicted
+    jacobian = -beta * predicted**2
+    final = sm.OLS(residual, jacobian[:, None], hasconst=False).fit()
+    se = float(final.bse[0])
+    low, high = _interval(alpha, se, beta.size - 1, confidence)
+    return AlphaFit("nonlinear", alpha, se, low, high, _uncentered_adj_r2(ratio, residual), beta.size, excluded)
+
+
+def _require_points(beta: np.ndarray) -> None:
+    if beta.size < 2 or not np.any(beta > 0):
+        raise ValueError(
+            "the alpha fit needs at least two points with dt > 0, one of them with beta > 0"
+        )
+
+
+def fit_alpha(beta, ratio, confidence: float = 0.95) -> list[AlphaFit]:
+    return [fit_linearized(beta, ratio, confidence), fit_nonlinear(beta, ratio, confidence)]
+
+
+def alpha_rows(fits: list[AlphaFit], **labels) -> pd.DataFrame:
+    """Fits as rows of the alpha table, labelled with method, scheme, ..."""
+    frame = pd.DataFrame([{**labels, **asdict(f)} for f in fits])
+    return frame[[c for c in ALPHA_COLUMNS if c in frame.columns]]
+
+
+def residual_table(beta, ratio, fits: list[AlphaFit]) -> pd.DataFrame:
+    """Observed and fitted ``dt / dt_Guo`` per point and fit (points left out
+    of the fits have no fitted value)."""
+    beta = np.asarray(beta, dtype=float)
+    ratio = np.asarray(ratio, dtype=float)
+    used = np.isfinite(ratio) & (ratio > 0)
+    frames = []
+    for f in fits:
+        fitted = model_ratio(f.alpha, beta)
+        frames.append(
+            pd.DataFrame(
+                {
+                    "fit": f.fit,
+                    "beta": beta,
+                    "observed": ratio,
+                    "fitted": np.where(used, fitted, np.nan),
+                    "residual": np.where(used, ratio - fitted, np.nan),
+                    "used": used,
+                }
+            )
+        )
+    return pd.concat(frames, ignore_index=True)

@@ -1,0 +1,224 @@
+"""Critical time step: the first ``dt > 0`` at which the spectral radius of a
+scheme's amplification matrix, rigid modes excluded, exceeds 1 (SPEC.md section 5).
+
+Two interchangeable solvers:
+
+* :class:`DenseSolver` is general: it builds the full amplification matrix of
+  any linear system ``dV/dt = W X + B V`` with symmetric ``W``, ``B``, removes
+  the rigid subspace (the common null space of ``W`` and ``B``, whose
+  eigenvalue 1 is a Jordan block that round-off would push above 1), and finds
+  the crossing of the spectral radius by bracketing and Brent's method.
+  Cost O(n^3) per evaluation.
+* the modal solver (:func:`mode_critical_omega_dt`, :func:`chain_critical_time_step`)
+  uses that the chain splits into independent damped oscillators. For each
+  mode it takes the derived closed-disc conditions (polynomials in
+  ``x = omega dt``) and returns the first ``x > 0`` where one of them turns
+  negative: an exact bound, no tolerance on the spectral radius. O(n).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.linalg import eigvals
+from scipy.optimize import brentq
+
+from .amplification import AmplificationMaps, Condition, word_products
+from .chain import Chain, path_laplacian_eigenvalues
+
+SOLVERS = ("modal", "dense")
+
+
+# --------------------------------------------------------------------- modal
+
+
+def _trim_leading_zeros(coefficients: np.ndarray) -> np.ndarray:
+    """Effective degree per row (index of the highest non-zero coefficient)."""
+    nonzero = coefficients != 0
+    degree = coefficients.shape[1] - 1 - np.argmax(nonzero[:, ::-1], axis=1)
+    return np.where(nonzero.any(axis=1), degree, -1)
+
+
+def _smallest_positive_real_root(coefficients: np.ndarray) -> np.ndarray:
+    """Per row of ``coefficients`` (lowest power first), the smallest real root
+    ``> 0``, or ``inf``. Roots at exactly 0 are divided out first."""
+    rows = coefficients.shape[0]
+    result = np.full(rows, np.inf)
+    # Exact zeros at x = 0 come from exact zero coefficients: divide them out
+    # so that round-off cannot turn a root at 0 into a tiny positive one.
+    coefficients = coefficients.copy()
+    lowest = np.argmax(coefficients != 0, axis=1)
+    for k in np.unique(lowest[lowest > 0]):
+        rows = lowest == k
+        coefficients[rows] = np.concatenate(
+            [coefficients[rows, k:], np.zeros((rows.sum(), k))], axis=1
+        )
+    degree = _trim_leading_zeros(coefficients)
+    for d in np.unique(degree):
+        if d <= 0:
+            continue
+        idx = np.flatnonzero(degree == d)
+        c = coefficients[idx, : d + 1]
+        if d == 1:
+            roots = (-c[:, 0] / c[:, 1])[:, None]
+        elif d == 2:
+            a, b, cc = c[:, 2], c[:, 1], c[:, 0]
+            disc = b * b - 4 * a * cc
+            sq = np.sqrt(np.where(disc >= 0, disc, np.nan))
+            # q = -(b + sign(b) sqrt(disc)) / 2 avoids cancellation
+            q = -0.5 * (b + np.where(b >= 0, 1.0, -1.0) * sq)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                roots = np.stack([q / a, cc / q], axis=1)
+        else:
+            monic = c[:, :-1] / c[:, -1:]
+            companion = np.zeros((len(idx), d, d))
+            companion[:, 1:, :-1] = np.eye(d - 1)
+            companion[:, :, -1] = -monic
+            complex_roots = np.linalg.eigvals(companion)
+            real = np.abs(complex_roots.imag) <= 1e-9 * np.maximum(1.0, np.abs(complex_roots))
+            roots = np.where(real, complex_roots.real, np.nan)
+            roots = _newton_polish(c, roots)
+        roots = np.where(roots > 0, roots, np.inf)
+        roots = np.where(np.isnan(roots), np.inf, roots)
+        result[idx] = roots.min(axis=1)
+    return result
+
+
+def _newton_polish(coefficients: np.ndarray, roots: np.ndarray, steps: int = 2) -> np.ndarray:
+    powers = np.arange(coefficients.shape[1])
+    derivative = coefficients[:, 1:] * powers[1:]
+    for _ in range(steps):
+        r = roots[:, :, None]
+        value = (coefficients[:, None, :] * r ** powers).sum(axis=2)
+        slope = (derivative[:, None, :] * r ** powers[:-1]).sum(axis=2)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(slope != 0, value / slope, 0.0)
+        roots = roots - np.where(np.isfinite(step), step, 0.0)
+    return roots
+
+
+def _condition_first_negative(condition: Condition, zeta: np.ndarray) -> np.ndarray:
+    """First ``x > 0`` at which ``condition(x, zeta)`` turns negative."""
+    sign_after_zero = np.full(zeta.shape, math.copysign(1.0, condition.constant))
+    vanishes = np.zeros(zeta.shape, dtype=bool)
+    first_root = np.full(zeta.shape, np.inf)
+    for factor in condition.factors:
+        coefficients = factor.x_coefficients(zeta)
+        nonzero = coefficients != 0
+        vanishes |= ~nonzero.any(axis=1)
+        lowest = coefficients[np.arange(len(zeta)), np.argmax(nonzero, axis=1)]
+        sign_after_zero *= np.sign(lowest) ** factor.multiplicity
+        if factor.multiplicity % 2 == 1 and coefficients.shape[1] > 1:
+            first_root = np.minimum(first_root, _smallest_positive_real_root(coefficients))
+    return np.where(vanishes, np.inf, np.where(sign_after_zero < 0, 0.0, first_root))
+
+
+def mode_critical_omega_dt(maps: AmplificationMaps, zeta) -> np.ndarray:
+    """Exact ``omega dt_c`` of a damped oscillator with damping ratio ``zeta``
+    under the scheme: the first ``x`` at which a closed-disc condition fails
+    (0 if the scheme is unstable at every step, ``inf`` if at none)."""
+    zeta = np.atleast_1d(np.asarray(zeta, dtype=float))
+    result = np.full(zeta.shape, np.inf)
+    for condition in maps.conditions:
+        if not condition.identically_zero:
+            result = np.minimum(result, _condition_first_negative(condition, zeta))
+    return result
+
+
+def chain_critical_omega_dt(
+    maps: AmplificationMaps, n_particles: int, damping_scale: float
+) -> float:
+    """``w dt_c`` of an axial chain (``w`` the bond frequency), minimum over its
+    elastic modes; ``damping_scale`` is ``zeta_k / sqrt(mu_k)``. Depends on
+    beta and N only, not on E: ``dt_c / dt_Guo``."""
+    root_mu = np.sqrt(path_laplacian_eigenvalues(n_particles))
+    return float(np.min(mode_critical_omega_dt(maps, damping_scale * root_mu) / root_mu))
+
+
+def chain_critical_time_step(maps: AmplificationMaps, chain: Chain) -> float:
+    """Modal critical step of a chain."""
+    return chain_critical_omega_dt(maps, chain.n_particles, chain.damping_scale) / chain.bond_frequency
+
+
+# --------------------------------------------------------------------- dense
+
+
+class DenseSolver:
+    """Critical step of ``dV/dt = W X + B V`` from the full amplification matrix.
+
+    ``rho_tolerance``: a spectral radius up to ``1 + rho_tolerance`` counts as
+    stable while bracketing (round-off of undamped, marginal modes). ``floor``:
+    the smallest step tried, as a fraction of ``2 / omega_max``; a scheme
+    unstable there is reported with critical step 0 (undamped Euler).
+    """
+
+    def __init__(
+        self,
+        maps: AmplificationMaps,
+        stiffness: np.ndarray,
+        damping: np.ndarray,
+        *,
+        rho_tolerance: float = 1e-10,
+        floor: float = 1e-3,
+    ) -> None:
+        for name, m in (("stiffness", stiffness), ("damping", damping)):
+            if not np.allclose(m, m.T, rtol=0, atol=1e-12 * max(1.0, np.abs(m).max())):
+                raise ValueError(f"the dense solver needs a symmetric {name} matrix")
+        basis = _rigid_complement(stiffness, damping)
+        reduced_w = basis.T @ stiffness @ basis
+        reduced_b = basis.T @ damping @ basis
+        omega_max = math.sqrt(np.abs(np.linalg.eigvalsh(reduced_w)).max())
+        # Work in time units of 1/omega_max: W / omega^2, B / omega, omega dt.
+        # This is a similarity transform of every block matrix (velocity
+        # scaled by omega), so eigenvalues are unchanged, but it balances the
+        # blocks and keeps the eigen solve accurate near the crossing.
+        self._time_unit = 1.0 / omega_max if omega_max > 0 else 1.0
+        self._products = word_products(
+            maps.words, reduced_w * self._time_unit**2, reduced_b * self._time_unit
+        )
+        self.maps = maps
+        self.rho_tolerance = rho_tolerance
+        self.reference_step = 2.0 * self._time_unit
+        self.floor = floor
+        self.evaluations = 0
+
+    def spectral_radius(self, dt: float) -> float:
+        self.evaluations += 1
+        matrix = self.maps.block_matrix_from_words(self._products, dt / self._time_unit)
+        return float(np.abs(eigvals(matrix, overwrite_a=True, check_finite=False)).max())
+
+    def critical_time_step(self, max_doublings: int = 60) -> float:
+        stable_limit = 1.0 + self.rho_tolerance
+        lo = self.floor * self.reference_step
+        if self.spectral_radius(lo) > stable_limit:
+            return 0.0
+        hi = 2.0 * lo
+        for _ in range(max_doublings):
+            if self.spectral_radius(hi) > stable_limit:
+                break
+            lo, hi = hi, 2.0 * hi
+        else:
+            return math.inf
+        # Damped systems have rho(lo) < 1 and the crossing of exactly 1 is
+        # wanted; marginal ones (rho == 1 up to round-off below the crossing,
+        # undamped Verlet) take the crossing of 1 + tolerance, where rho rises
+        # like sqrt(dt - dt_c), so the two differ only at O(tol^2).
+        offset = 1.0 if self.spectral_radius(lo) < 1.0 - self.rho_tolerance else stable_limit
+        return brentq(lambda dt: self.spectral_radius(dt) - offset, lo, hi, xtol=1e-300, rtol=1e-15)
+
+
+def _rigid_complement(stiffness: np.ndarray, damping: np.ndarray) -> np.ndarray:
+    """Orthonormal basis of the complement of the common null space of W and B."""
+    _, singular, vt = np.linalg.svd(np.vstack([stiffness, damping]))
+    rank = int((singular > 1e-10 * singular[0]).sum()) if singular[0] > 0 else 0
+    return vt[:rank].T
+
+
+def critical_time_step(maps: AmplificationMaps, chain: Chain, solver: str = "modal") -> float:
+    """Critical step of a chain under a scheme, by either solver."""
+    if solver == "modal":
+        return chain_critical_time_step(maps, chain)
+    if solver == "dense":
+        return DenseSolver(maps, chain.stiffness_matrix(), chain.damping_matrix()).critical_time_step()
+    raise ValueError(f"unknown solver {solver!r}; known solvers: {', '.join(SOLVERS)}")

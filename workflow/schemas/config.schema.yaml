@@ -1,0 +1,104 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+$id: "config.schema.yaml"
+title: Critical time step study
+description: >
+  One study of the critical time step of bonded, damped fibers. Every key has
+  a default; a study file only names what it changes.
+type: object
+additionalProperties: false
+$defs:
+  range:
+    type: object
+    additionalProperties: false
+    required: [start, stop]
+    properties:
+      start: {type: number}
+      stop: {type: number}
+      levels: {type: integer, minimum: 1, default: 15}
+      spacing: {type: string, enum: [linear, log], default: linear}
+  scheme:
+    type: string
+    enum: [euler, vv_paper, vv]
+  damping_mass:
+    type: string
+    enum: [full, effective]
+properties:
+  material:
+    description: Spheres and bond section (SI units).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      radius: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "sphere radius r, m"}
+      density: {type: number, exclusiveMinimum: 0, default: 2500.0, description: "density rho, kg/m^3"}
+      poisson: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, default: 0.3, description: Poisson ratio nu}
+      bond_radius_ratio: {type: number, exclusiveMinimum: 0, default: 1.0, description: bond radius r_b over r}
+      shear_form:
+        description: "K_t = K_n / (2 (1 + nu)) (one_plus_nu, the shear modulus) or the slides' 2 (1 - nu)"
+        type: string
+        enum: [one_plus_nu, one_minus_nu]
+        default: one_plus_nu
+  damping_mass:
+    description: >
+      Mass in the bond dashpot 2 beta sqrt(M K): the particle mass (full) or the
+      reduced mass m/2 (effective). A list runs the study for each.
+    default: full
+    oneOf:
+      - $ref: "#/$defs/damping_mass"
+      - type: array
+        items: {$ref: "#/$defs/damping_mass"}
+        minItems: 1
+        uniqueItems: true
+  doe:
+    description: Full factorial design (SPEC.md section 6).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      youngs_modulus:
+        $ref: "#/$defs/range"
+        default: {start: 1.0e+9, stop: 1.0e+10, levels: 15}
+      damping:
+        $ref: "#/$defs/range"
+        default: {start: 0.0, stop: 200.0, levels: 15}
+      velocity:
+        description: Impact velocities of the LIGGGHTS method, m/s; the largest also sets the Hertz step of the eigen tables.
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        uniqueItems: true
+        default: [1.0, 100.0]
+  eigen:
+    description: The eigenvalue method on an axial chain (SPEC.md sections 3-5).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {type: boolean, default: true}
+      particles:
+        type: array
+        items: {type: integer, minimum: 2}
+        minItems: 1
+        uniqueItems: true
+        default: [10, 100, 500]
+      schemes:
+        type: array
+        items: {$ref: "#/$defs/scheme"}
+        minItems: 1
+        uniqueItems: true
+        default: [euler, vv_paper, vv]
+      solver:
+        description: modal (exact per-mode bounds, O(N)) or dense (eigenvalues of the full matrix, O(N^3))
+        type: string
+        enum: [modal, dense]
+        default: modal
+  fit:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95}
+  published_values:
+    description: The study's published alpha values (reference data, cited in the file).
+    type: string
+    default: config/published_values.csv
