@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -49,8 +50,11 @@ def _validation_error_line(error) -> str:
         path = _key_path([*best.absolute_path, unknown[0]])
         return f"config key {path}: not a known key; known keys here: {', '.join(known)}"
     if best.validator == "type" and isinstance(best.instance, str) and _is_number(best.instance):
-        # PyYAML reads 1.0e9 (no exponent sign) as text
-        message += f"; YAML reads {best.instance} as text, write it with an exponent sign, e.g. 1.0e+9"
+        message += " (a number given as text"
+        if re.fullmatch(r"[-+]?[0-9.]+[eE][0-9]+", best.instance):
+            # PyYAML follows YAML 1.1: 1.0e9, without exponent sign, is text
+            message += "; YAML needs an exponent sign, e.g. 1.0e+9"
+        message += ")"
     return f"config key {_key_path(best.absolute_path)}: {message}"
 
 
@@ -62,10 +66,24 @@ def _is_number(text: str) -> bool:
     return True
 
 
+def config_error_line(error: Exception) -> str:
+    """One line for a failed validation: schema errors (which snakemake's
+    ``validate`` wraps in a WorkflowError) and semantic ones alike."""
+    import jsonschema
+
+    if isinstance(error, ConfigError):
+        return str(error)
+    # snakemake raises its WorkflowError while handling jsonschema's error
+    cause = error.__context__
+    if isinstance(cause, jsonschema.ValidationError):
+        return _validation_error_line(cause)
+    return f"config: {str(error).splitlines()[0]}"
+
+
 def validate_config(config: dict, schema_path: str | Path = SCHEMA_PATH) -> dict:
     """Validate ``config`` in place against the schema, filling defaults, then
-    run the semantic checks. Raises :class:`ConfigError`."""
-    import jsonschema
+    run the semantic checks: what the workflow does, for stand-alone use
+    (tests, notebooks). Raises :class:`ConfigError`."""
     from snakemake.exceptions import WorkflowError
     from snakemake.utils import validate
 
@@ -73,13 +91,9 @@ def validate_config(config: dict, schema_path: str | Path = SCHEMA_PATH) -> dict
         raise ConfigError("config: the study file must be a mapping of keys to values")
     try:
         validate(config, str(schema_path))
-    except WorkflowError as error:
-        # snakemake raises its WorkflowError while handling jsonschema's error
-        cause = error.__context__
-        if not isinstance(cause, jsonschema.ValidationError):
-            raise ConfigError(f"config: {error}") from None
-        raise ConfigError(_validation_error_line(cause)) from None
-    check_config(config)
+        check_config(config)
+    except (WorkflowError, ConfigError) as error:
+        raise ConfigError(config_error_line(error)) from None
     return config
 
 

@@ -1,0 +1,14 @@
+# A small study for tests and CI: every rule runs, in seconds.
+material:
+  radius: 1.0e-3
+  density: 2500.0
+  poisson: 0.3
+damping_mass: [full, effective]
+doe:
+  youngs_modulus: {start: 1.0e+9, stop: 1.0e+10, levels: 3}
+  damping: {start: 0.0, stop: 200.0, levels: 5}
+  velocity: [1.0, 100.0]
+eigen:
+  particles: [5, 20]
+  schemes: [euler, vv_paper, vv]
+  solver: modal

@@ -1,0 +1,52 @@
+"""What produced the results: software versions and the hash of the study."""
+
+from __future__ import annotations
+
+import importlib.metadata
+import platform
+import shutil
+import subprocess
+
+import yaml
+
+from .config import canonical_hash
+
+PACKAGES = (
+    "fiberdt",
+    "numpy",
+    "scipy",
+    "sympy",
+    "pandas",
+    "statsmodels",
+    "matplotlib",
+    "snakemake",
+    "papermill",
+)
+
+
+def _version(package: str) -> str:
+    try:
+        return importlib.metadata.version(package)
+    except importlib.metadata.PackageNotFoundError:
+        return "not installed"
+
+
+def liggghts_version() -> str:
+    if shutil.which("dpkg-query") is None:
+        return "unknown"
+    result = subprocess.run(
+        ["dpkg-query", "-W", "-f=${Version}", "liggghts"], capture_output=True, text=True, check=False
+    )
+    return result.stdout.strip() if result.returncode == 0 else "not installed"
+
+
+def provenance(config: dict) -> str:
+    data = {
+        "config_sha256": canonical_hash(config),
+        "python": platform.python_version(),
+        "platform": platform.platform(),
+        "packages": {p: _version(p) for p in PACKAGES},
+        "liggghts": liggghts_version(),
+        "config": config,
+    }
+    return yaml.safe_dump(data, sort_keys=True)

@@ -1,0 +1,17 @@
+# Symbolic stage: each scheme's amplification matrix from its update equations.
+
+
+rule derive:
+    input:
+        library("schemes", "derivation"),
+    output:
+        json="results/derivation/{scheme}.json",
+        tex="results/derivation/{scheme}.tex",
+    log:
+        "results/logs/derive/{scheme}.log",
+    benchmark:
+        "results/benchmarks/derive/{scheme}.tsv"
+    conda:
+        "../../envs/fiberdt.yaml"
+    script:
+        "../scripts/derive.py"

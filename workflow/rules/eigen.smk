@@ -1,0 +1,26 @@
+# Eigenvalue DOE: full factorial E x beta per scheme, particle count and
+# damping convention.
+
+
+rule eigen_doe:
+    input:
+        maps="results/derivation/{scheme}.json",
+        code=library(
+            "amplification", "chain", "doe", "material", "reference_steps", "stability"
+        ),
+    output:
+        "results/eigen/{damping_mass}/{scheme}_n{n}.csv",
+    log:
+        "results/logs/eigen_doe/{damping_mass}/{scheme}_n{n}.log",
+    benchmark:
+        "results/benchmarks/eigen_doe/{damping_mass}/{scheme}_n{n}.tsv"
+    conda:
+        "../../envs/fiberdt.yaml"
+    params:
+        material=config["material"],
+        youngs_modulus=config["doe"]["youngs_modulus"],
+        damping=config["doe"]["damping"],
+        hertz_velocity=hertz_velocity(config),
+        solver=EIGEN["solver"],
+    script:
+        "../scripts/eigen_doe.py"

@@ -1,0 +1,14 @@
+# What produced the results: software versions and the config hash.
+
+
+rule provenance:
+    output:
+        "results/provenance.yaml",
+    log:
+        "results/logs/provenance.log",
+    conda:
+        "../../envs/fiberdt.yaml"
+    params:
+        config=config,
+    script:
+        "../scripts/provenance.py"

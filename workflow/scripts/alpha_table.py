@@ -1,0 +1,18 @@
+"""Rule alpha_table: collect the per-case fits of one method into the alpha
+table, with LaTeX and Markdown renderings."""
+
+import pandas as pd
+
+from fiberdt.io import write_csv, write_text
+from fiberdt.logs import log_to
+from fiberdt.regression import ALPHA_COLUMNS
+from fiberdt.tables import ALPHA_FORMATS, to_latex, to_markdown
+
+log = log_to(snakemake.log[0])
+table = pd.concat([pd.read_csv(f) for f in snakemake.input.fits], ignore_index=True)
+table = table[ALPHA_COLUMNS].sort_values(["method", "damping_mass", "scheme", "n_particles", "fit"])
+table = table.reset_index(drop=True)
+log.info("%d rows", len(table))
+write_csv(snakemake.output.csv, table)
+write_text(snakemake.output.tex, to_latex(table, ALPHA_FORMATS))
+write_text(snakemake.output.md, to_markdown(table, ALPHA_FORMATS))
