@@ -1,0 +1,62 @@
+# Two commands on a fresh machine (see README):
+#   make reproduce   set up, then regenerate every result of the study
+#   make test        set up, then run the whole test suite
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+JOBS ?= 2
+SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
+
+# Debian packages the pipeline runs: LIGGGHTS (without its recommended
+# ParaView stack), pdftotext, LaTeX for the paper, graphviz for the rule graph.
+DEBIAN_PACKAGES := liggghts poppler-utils latexmk texlive-latex-base \
+	texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended graphviz
+
+# Caches stay inside the checkout.
+export PIP_CACHE_DIR := $(CURDIR)/.cache/pip
+export MPLCONFIGDIR := $(CURDIR)/.cache/matplotlib
+export XDG_CACHE_HOME := $(CURDIR)/.cache/xdg
+export JUPYTER_CONFIG_DIR := $(CURDIR)/.cache/jupyter/config
+export JUPYTER_DATA_DIR := $(CURDIR)/.cache/jupyter/data
+export IPYTHONDIR := $(CURDIR)/.cache/ipython
+export OMPI_MCA_ess_singleton_isolated := 1
+
+.PHONY: setup debian reproduce test lock lint clean
+.DEFAULT_GOAL := reproduce
+
+setup: debian $(VENV)/.installed
+
+debian:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if ! $(PYTHON) -c "import ensurepip, venv" 2>/dev/null; then missing="$$missing python3-venv"; fi; \
+	if [ -n "$$missing" ]; then \
+	  echo "make setup: installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -q && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+
+$(VENV)/.installed: requirements.lock pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --require-hashes -r requirements.lock
+	$(BIN)/python -m pip install -q --no-deps --no-build-isolation -e .
+	touch $@
+
+reproduce: setup
+	$(BIN)/snakemake -j$(JOBS)
+
+test: setup
+	$(BIN)/python -m pytest
+
+lint: setup
+	$(BIN)/snakemake --lint
+	$(BIN)/snakefmt --check Snakefile workflow
+
+# Regenerate requirements.lock from pyproject.toml (needs network and uv).
+lock:
+	uv pip compile pyproject.toml --extra workflow --extra test --extra build \
+	  --python-version 3.11 --generate-hashes -o requirements.lock
+
+clean:
+	rm -rf results .snakemake

@@ -1,0 +1,41 @@
+"""Shared fixtures. Caches (matplotlib, jupyter, hypothesis) stay out of the
+user's home: everything a test writes goes under pytest's tmp dirs."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import pytest
+
+_CACHE = Path(tempfile.mkdtemp(prefix="fiberdt-test-cache-"))
+for var, sub in (
+    ("MPLCONFIGDIR", "matplotlib"),
+    ("XDG_CACHE_HOME", "xdg-cache"),
+    ("JUPYTER_CONFIG_DIR", "jupyter-config"),
+    ("JUPYTER_DATA_DIR", "jupyter-data"),
+    ("IPYTHONDIR", "ipython"),
+):
+    os.environ.setdefault(var, str(_CACHE / sub))
+os.environ.setdefault("PIP_CACHE_DIR", str(_CACHE / "pip"))
+
+from hypothesis import settings  # noqa: E402
+
+settings.register_profile("default", deadline=None, max_examples=40, database=None)
+settings.load_profile("default")
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="session")
+def repo() -> Path:
+    return REPO
+
+
+@pytest.fixture(scope="session")
+def maps():
+    from fiberdt.amplification import derived_maps
+    from fiberdt.schemes import SCHEMES
+
+    return {name: derived_maps(name) for name in SCHEMES}

@@ -1,0 +1,73 @@
+"""Study configuration: schema defaults, and bad input named by its key."""
+
+from __future__ import annotations
+
+import copy
+
+import pytest
+import yaml
+
+from fiberdt.config import ConfigError, damping_masses, levels, load_config, validate_config
+
+
+def test_study_and_smoke_configs_validate(repo):
+    study = load_config(repo / "config" / "config.yaml")
+    assert study["eigen"]["particles"] == [10, 100, 500]
+    assert study["doe"]["youngs_modulus"]["levels"] == 15
+    smoke = load_config(repo / "config" / "smoke.yaml")
+    assert damping_masses(smoke) == ["full", "effective"]
+
+
+def test_defaults_come_from_the_schema():
+    config = validate_config({})
+    assert config["material"] == {
+        "radius": 1e-3,
+        "density": 2500.0,
+        "poisson": 0.3,
+        "bond_radius_ratio": 1.0,
+        "shear_form": "one_plus_nu",
+    }
+    assert config["damping_mass"] == "full"
+    assert list(levels(config["doe"]["damping"])) == pytest.approx(
+        [200.0 * i / 14 for i in range(15)]
+    )
+    assert config["eigen"]["schemes"] == ["euler", "vv_paper", "vv"]
+
+
+BAD = [
+    ({"eigen": {"particles": [1]}}, "config key eigen.particles[0]: 1 is less than the minimum of 2"),
+    ({"eigen": {"schemes": ["rk4"]}}, "config key eigen.schemes[0]: 'rk4' is not one of ['euler', 'vv_paper', 'vv']"),
+    ({"doe": {"damping": {"start": 0.0, "stop": 1.0, "levels": 0}}}, "config key doe.damping.levels"),
+    ({"doe": {"damping": {"start": 5.0, "stop": 1.0}}}, "config key doe.damping: start 5.0 is greater than stop 1.0"),
+    ({"material": {"density": -1.0}}, "config key material.density"),
+    ({"material": {"poisson": 0.7}}, "config key material.poisson"),
+    ({"damping_mass": "half"}, "config key damping_mass: 'half' is not one of ['full', 'effective']"),
+    ({"matrial": {}}, "config key matrial: not a known key"),
+    ({"doe": {"youngs_modulus": {"start": "1.0e9", "stop": 2.0e9}}}, "YAML needs an exponent sign"),
+    ({"doe": {"youngs_modulus": {"start": 0.0, "stop": 2.0e9}}}, "config key doe.youngs_modulus.start: must be > 0"),
+]
+
+
+@pytest.mark.parametrize(("config", "message"), BAD)
+def test_bad_config_names_the_key(config, message):
+    with pytest.raises(ConfigError) as error:
+        validate_config(copy.deepcopy(config))
+    text = str(error.value)
+    assert message in text
+    assert "\n" not in text
+
+
+def test_unreadable_config_file_names_the_file(tmp_path):
+    path = tmp_path / "study.yaml"
+    path.write_text("doe: [unclosed\n")
+    with pytest.raises(ConfigError, match="study.yaml"):
+        load_config(path)
+    with pytest.raises(ConfigError, match="missing.yaml"):
+        load_config(tmp_path / "missing.yaml")
+
+
+def test_yaml_round_trip_of_defaults_is_stable(tmp_path):
+    config = validate_config({})
+    path = tmp_path / "c.yaml"
+    path.write_text(yaml.safe_dump(config))
+    assert load_config(path) == config

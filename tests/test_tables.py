@@ -1,0 +1,15 @@
+from __future__ import annotations
+
+import pandas as pd
+
+from fiberdt.tables import to_latex, to_markdown
+
+
+def test_renderings_keep_every_cell():
+    frame = pd.DataFrame({"scheme": ["vv_paper", "euler"], "alpha": [2.82051, 3.99271], "n": [100, 500]})
+    md = to_markdown(frame, {"alpha": "{:.3f}"})
+    assert md.splitlines()[0] == "| scheme | alpha | n |"
+    assert "| vv_paper | 2.821 | 100 |" in md
+    tex = to_latex(frame, {"alpha": "{:.3f}"})
+    assert r"vv\_paper & 2.821 & 100 \\" in tex
+    assert r"\begin{tabular}{lrr}" in tex
