@@ -14,3 +14,10 @@ eigen:
   particles: [10, 100, 500]
   schemes: [euler, vv_paper, vv]
   solver: modal
+liggghts:
+  geometry: head_on        # head_on | crosswise
+  spheres_per_fiber: 11
+  steps: 4000              # simulated after contact, per run
+  ke_tolerance: 1.0e-6     # a run fails when KE > (1 + tol) x initial KE
+  shards: 4                # separate Snakemake jobs
+  bisection: {start: bracketed, tolerance: 1.0e-3}

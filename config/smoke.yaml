@@ -12,3 +12,11 @@ eigen:
   particles: [5, 20]
   schemes: [euler, vv_paper, vv]
   solver: modal
+liggghts:
+  geometry: head_on
+  spheres_per_fiber: 5
+  steps: 1500
+  shards: 2
+  validation:
+    betas: [0.0, 2.0]
+    steps: 5000

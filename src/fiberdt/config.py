@@ -127,6 +127,13 @@ def check_config(config: dict) -> None:
         material(config)
     except ValueError as error:
         raise ConfigError(f"config key {error}") from None
+    if config["liggghts"]["enabled"]:
+        from .liggghts.model import GluedBondModel, bond_parameters
+
+        try:
+            bond_parameters(material(config), 1.0e9, 0.0, "full", GluedBondModel(**config["liggghts"]["model"]))
+        except ValueError as error:
+            raise ConfigError(f"config key {error}") from None
 
 
 def material(config: dict) -> Material:

@@ -1,6 +1,6 @@
 # Shared definitions: wildcard constraints, the study's derived lists, and
 # the target lists of `rule all`.
-from fiberdt.config import damping_masses, hertz_velocity
+from fiberdt.config import damping_masses, hertz_velocity, section
 from fiberdt.schemes import SCHEMES
 
 
@@ -12,6 +12,7 @@ wildcard_constraints:
 
 
 EIGEN = config["eigen"]
+LIGGGHTS = config["liggghts"]
 DAMPING_MASSES = damping_masses(config)
 
 
@@ -38,11 +39,41 @@ def eigen_files(pattern):
     ]
 
 
+def liggghts_doe_config(wildcards):
+    """What a LIGGGHTS shard depends on: not the validation, not other methods."""
+    study = section(config, "material", "doe")
+    study["liggghts"] = {k: v for k, v in LIGGGHTS.items() if k != "validation"}
+    return study
+
+
+def liggghts_validation_config(wildcards):
+    study = section(config, "material")
+    study["liggghts"] = {k: v for k, v in LIGGGHTS.items() if k not in ("shards",)}
+    return study
+
+
+def liggghts_shard_files(wildcards):
+    shards = LIGGGHTS["shards"]
+    return [
+        f"results/liggghts/shards/{dm}/shard{k}of{shards}.csv"
+        for dm in DAMPING_MASSES
+        for k in range(shards)
+    ]
+
+
 def fit_files(method):
     """Per-case alpha fits that make up the table of one method."""
     if method == "eigen":
         return eigen_files("results/fits/eigen/{damping_mass}/{scheme}_n{n}.csv")
-    raise ValueError(f"no alpha table for method {method!r}")
+    n = LIGGGHTS["spheres_per_fiber"]
+    return [f"results/fits/liggghts/{dm}/vv_n{n}.csv" for dm in DAMPING_MASSES]
+
+
+def fit_input(wildcards):
+    """The DOE a fit reads: one eigen case, or the LIGGGHTS DOE (all conventions)."""
+    if wildcards.method == "eigen":
+        return "results/eigen/{damping_mass}/{scheme}_n{n}.csv".format(**wildcards)
+    return "results/liggghts/doe.csv"
 
 
 def all_outputs():
@@ -55,4 +86,11 @@ def all_outputs():
         )
         outputs += eigen_files("results/eigen/{damping_mass}/{scheme}_n{n}.csv")
         outputs += expand("results/tables/alpha_eigen.{ext}", ext=["csv", "tex", "md"])
+    if LIGGGHTS["enabled"]:
+        outputs += ["results/liggghts/doe.csv", "results/liggghts/velocity_effect.csv"]
+        outputs += expand(
+            "results/tables/alpha_liggghts.{ext}", ext=["csv", "tex", "md"]
+        )
+        if LIGGGHTS["validation"]["enabled"]:
+            outputs.append("results/liggghts/chain_validation.csv")
     return outputs

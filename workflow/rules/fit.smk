@@ -1,23 +1,23 @@
 # Regression dt = dt_Guo / (1 + alpha beta), both fits, and the alpha tables.
 
 
-rule fit_eigen:
+rule fit:
     input:
-        doe="results/eigen/{damping_mass}/{scheme}_n{n}.csv",
+        doe=fit_input,
         code=library("regression"),
     output:
-        alpha="results/fits/eigen/{damping_mass}/{scheme}_n{n}.csv",
-        residuals="results/fits/eigen/{damping_mass}/{scheme}_n{n}_residuals.csv",
+        alpha="results/fits/{method}/{damping_mass}/{scheme}_n{n}.csv",
+        residuals="results/fits/{method}/{damping_mass}/{scheme}_n{n}_residuals.csv",
     log:
-        "results/logs/fit_eigen/{damping_mass}/{scheme}_n{n}.log",
+        "results/logs/fit/{method}/{damping_mass}/{scheme}_n{n}.log",
     benchmark:
-        "results/benchmarks/fit_eigen/{damping_mass}/{scheme}_n{n}.tsv"
+        "results/benchmarks/fit/{method}/{damping_mass}/{scheme}_n{n}.tsv"
     conda:
         "../../envs/fiberdt.yaml"
     params:
         confidence=config["fit"]["confidence"],
     script:
-        "../scripts/fit_eigen.py"
+        "../scripts/fit.py"
 
 
 rule alpha_table:

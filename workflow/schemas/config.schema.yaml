@@ -92,6 +92,79 @@ properties:
         type: string
         enum: [modal, dense]
         default: modal
+  liggghts:
+    description: The bisection ("Python") method on Debian's LIGGGHTS (SPEC.md section 7).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled: {type: boolean, default: true}
+      geometry:
+        description: head_on (end to end, along the axis) or crosswise (B across A's middle)
+        type: string
+        enum: [head_on, crosswise]
+        default: head_on
+      spheres_per_fiber: {type: integer, minimum: 2, default: 11}
+      gap: {type: number, exclusiveMinimum: 0, default: 0.001, description: initial gap between the fibers in radii}
+      steps:
+        description: steps simulated after contact, per run
+        type: integer
+        minimum: 1
+        default: 4000
+      chunk_steps: {type: integer, minimum: 1, default: 10, description: steps between kinetic energy checks}
+      ke_tolerance:
+        description: a run fails when KE exceeds (1 + ke_tolerance) x initial KE
+        type: number
+        minimum: 0
+        default: 1.0e-6
+      shards: {type: integer, minimum: 1, default: 4, description: DOE split into this many Snakemake jobs}
+      timeout: {type: number, exclusiveMinimum: 0, default: 600, description: "seconds per run before the worker is replaced"}
+      bisection:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          start:
+            description: bracketed (around the library's vv prediction) or blind (the study's first guess)
+            type: string
+            enum: [bracketed, blind]
+            default: bracketed
+          tolerance: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: relative width of the final bracket}
+          bracket: {type: number, exclusiveMinimum: 1, default: 1.1, description: "first bracket [pred / b, pred * sqrt(b)]"}
+          first_guess: {type: number, exclusiveMinimum: 0, default: 1.0e-6, description: "blind start, s"}
+          max_runs: {type: integer, minimum: 2, default: 80}
+      model:
+        description: The glued-contact bond (README, fiber model)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          overlap: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5, default: 0.15, description: glued overlap over radius}
+          contact_share: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.9, description: share of the axial stiffness in the contact}
+      impact:
+        description: Contact between the two fibers
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          stiffness_ratio: {type: number, exclusiveMinimum: 0, default: 1.0, description: "kn over the bond's K_n A_b"}
+          friction: {type: number, minimum: 0, default: 0.5}
+          damping: {type: number, minimum: 0, default: 0.0, description: "gamman_abs = gammat_abs, N s/m"}
+      validation:
+        description: One straight chain, axial perturbation, against the library's vv step
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled: {type: boolean, default: true}
+          betas:
+            type: array
+            items: {type: number, minimum: 0}
+            minItems: 1
+            default: [0.0, 0.5, 2.0, 10.0, 100.0]
+          youngs_modulus: {type: number, exclusiveMinimum: 0, default: 1.0e+9}
+          perturbation: {type: number, exclusiveMinimum: 0, default: 1.0e-3, description: "RMS axial velocity, m/s"}
+          steps: {type: integer, minimum: 1, default: 20000}
   fit:
     type: object
     additionalProperties: false

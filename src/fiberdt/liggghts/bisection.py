@@ -1,0 +1,122 @@
+"""Bisection of the time step on a stable/unstable verdict (SPEC.md section 7).
+
+The verdict is a callable ``dt -> RunResult``; everything here is pure logic
+(tested with a fake verdict). Bisection runs in log space: the critical step
+spans orders of magnitude over the DOE and the tolerance is relative.
+
+* ``bracketed``: start from a prediction (the library's ``vv`` step) and the
+  bracket ``[guess / factor, guess * sqrt(factor)]``, widened geometrically on
+  the side that fails to hold;
+* ``blind``: the study's start, a first guess (1e-6 s) halved or doubled
+  until the verdict flips.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from .worker import RunResult
+
+STARTS = ("bracketed", "blind")
+
+
+@dataclass(frozen=True)
+class Trial:
+    dt: float
+    stable: bool
+    steps: int
+    reason: str
+    wall_s: float
+
+
+@dataclass
+class BisectionResult:
+    #: largest step found stable
+    dt_stable: float
+    #: smallest step found unstable
+    dt_unstable: float
+    trials: list[Trial] = field(default_factory=list)
+
+    @property
+    def runs(self) -> int:
+        return len(self.trials)
+
+    @property
+    def steps(self) -> int:
+        return sum(t.steps for t in self.trials)
+
+    @property
+    def wall_s(self) -> float:
+        return sum(t.wall_s for t in self.trials)
+
+
+class BisectionError(RuntimeError):
+    pass
+
+
+def bisect_critical_step(
+    verdict: Callable[[float], RunResult],
+    guess: float,
+    *,
+    start: str = "bracketed",
+    tolerance: float = 1e-3,
+    bracket: float = 1.1,
+    max_runs: int = 80,
+    min_dt: float = 1e-15,
+    max_dt: float = 1.0,
+) -> BisectionResult:
+    """Largest stable step, to ``dt_unstable / dt_stable - 1 <= tolerance``."""
+    if start not in STARTS:
+        raise ValueError(f"unknown bisection start {start!r}; known: {', '.join(STARTS)}")
+    if not guess > 0:
+        raise ValueError(f"the first guess must be > 0, got {guess}")
+    if not bracket > 1:
+        raise ValueError(f"the bracket factor must be > 1, got {bracket}")
+    trials: list[Trial] = []
+
+    def stable(dt: float) -> bool:
+        if len(trials) >= max_runs:
+            raise BisectionError(f"no bracket within {max_runs} runs (last step tried {dt:g} s)")
+        result = verdict(dt)
+        trials.append(Trial(dt, result.stable, result.steps, result.reason, result.wall_s))
+        return result.stable
+
+    factor = bracket if start == "bracketed" else 2.0
+    if start == "bracketed":
+        # Asymmetric, so that no bisection midpoint falls on the guess itself
+        # (a symmetric bracket makes the first midpoint the prediction).
+        lo, hi = guess / factor, guess * math.sqrt(factor)
+        lo_stable = stable(lo)
+        if lo_stable:
+            hi_stable = stable(hi)
+        else:
+            hi_stable = False
+    else:
+        lo = hi = guess
+        lo_stable = hi_stable = stable(guess)
+    # widen downwards until stable, upwards until unstable
+    width = factor
+    while not lo_stable:
+        hi, hi_stable = lo, False
+        width *= factor if start == "bracketed" else 1.0
+        lo = lo / width
+        if lo < min_dt:
+            return BisectionResult(0.0, hi, trials)
+        lo_stable = stable(lo)
+    width = factor
+    while hi_stable:
+        lo = hi
+        width *= factor if start == "bracketed" else 1.0
+        hi = hi * width
+        if hi > max_dt:
+            return BisectionResult(lo, math.inf, trials)
+        hi_stable = stable(hi)
+    while hi / lo - 1.0 > tolerance:
+        middle = math.sqrt(lo * hi)
+        if stable(middle):
+            lo = middle
+        else:
+            hi = middle
+    return BisectionResult(lo, hi, trials)
