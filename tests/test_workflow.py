@@ -37,9 +37,9 @@ def test_smoke_study_builds_the_eigen_results(smoke_run):
         assert (smoke_run / "results" / "tables" / name).stat().st_size > 0
     provenance = (smoke_run / "results" / "provenance.yaml").read_text()
     assert "config_sha256" in provenance and "statsmodels" in provenance
-    for rule in ("derive", "eigen_doe", "fit_eigen", "alpha_table"):
-        assert any((smoke_run / "results" / "logs" / rule).rglob("*.log"))
-        assert any((smoke_run / "results" / "benchmarks" / rule).rglob("*.tsv"))
+    for rule in ("derive", "eigen_doe", "fit", "alpha_table", "liggghts_shard", "liggghts_validation"):
+        assert any((smoke_run / "results" / "logs").rglob(f"{rule}*")), rule
+        assert any((smoke_run / "results" / "benchmarks").rglob(f"{rule}*")), rule
 
 
 def test_eigen_csv_equals_the_library(smoke_run):
@@ -67,6 +67,29 @@ def test_eigen_csv_equals_the_library(smoke_run):
         assert r.alpha == pytest.approx(fits[r.fit], rel=1e-12)
 
 
+def test_smoke_study_builds_the_liggghts_results(smoke_run):
+    config = load_config(smoke_run / "config" / "smoke.yaml")
+    doe = pd.read_csv(smoke_run / "results" / "liggghts" / "doe.csv")
+    points = 3 * 5 * len(config["doe"]["velocity"]) * 2  # E x beta x v x damping conventions
+    assert len(doe) == points
+    for column in ("youngs_modulus", "beta", "velocity", "geometry", "dt_crit", "dt_guo", "runs", "steps", "wall_s", "verdict_history"):
+        assert column in doe.columns
+    assert (doe.dt_crit > 0).all() and (doe.runs >= 3).all()
+    assert not doe.duplicated(["youngs_modulus", "beta", "velocity", "damping_mass"]).any()
+    table = pd.read_csv(smoke_run / "results" / "tables" / "alpha_liggghts.csv")
+    assert list(table.columns) == ALPHA_COLUMNS
+    assert set(table.method) == {"liggghts"} and set(table.damping_mass) == {"full", "effective"}
+    effect = pd.read_csv(smoke_run / "results" / "liggghts" / "velocity_effect.csv")
+    assert len(effect) == points // 2
+    validation = pd.read_csv(smoke_run / "results" / "liggghts" / "chain_validation.csv")
+    assert list(validation.columns[:8]) == [
+        "n_particles", "beta", "damping_mass", "youngs_modulus", "dt_guo", "dt_measured", "dt_predicted", "rel_error",
+    ]
+    assert (validation.rel_error.abs() < 0.02).all()
+    log = (smoke_run / "results" / "logs" / "liggghts_shard" / "full" / "shard0of2.log").read_text()
+    assert log.count("INFO fiberdt: point ") == points // 4
+
+
 def test_rerun_does_nothing(smoke_run):
     result = snakemake(smoke_run, *SMOKE, "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
@@ -77,8 +100,8 @@ def test_new_particle_count_recomputes_only_that_count(smoke_run):
     extra.write_text((smoke_run / "config" / "smoke.yaml").read_text().replace("particles: [5, 20]", "particles: [5, 20, 7]"))
     jobs = planned_jobs(snakemake(smoke_run, "--configfile", str(extra), "-n"))
     assert jobs["eigen_doe"] == 6  # 3 schemes x 2 damping conventions, N = 7 only
-    assert jobs["fit_eigen"] == 6
-    assert "derive" not in jobs
+    assert jobs["fit"] == 6
+    assert "derive" not in jobs and "liggghts_shard" not in jobs
 
 
 def test_bad_config_fails_with_the_key_and_keeps_results(smoke_run):

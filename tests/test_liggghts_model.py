@@ -1,0 +1,83 @@
+"""The Guo bond -> LIGGGHTS mapping and the generated decks (no LIGGGHTS run)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from fiberdt.liggghts.deck import Case, data_file, input_script, setup_commands
+from fiberdt.liggghts.model import ROLLING_INERTIA_FACTOR, GluedBondModel, bond_parameters
+from fiberdt.material import Material
+
+GLASS = Material(1e-3, 2500.0, 0.3)
+
+
+@pytest.mark.parametrize("damping_mass", ["full", "effective"])
+def test_bond_parameters_reproduce_guo(damping_mass):
+    e, beta = 3e9, 12.0
+    bond = bond_parameters(GLASS, e, beta, damping_mass)
+    k = GLASS.bond_stiffness(e)
+    ratio = 1.0 if damping_mass == "full" else 0.5
+    # axial: contact plus harmonic (force 2 K (d - r0))
+    assert bond.contact_kn + 2 * bond.harmonic_k == pytest.approx(k.axial, rel=1e-12)
+    # the spring's tension holds the contact at its overlap
+    overlap = 2 * GLASS.radius - bond.spacing
+    assert bond.preload == pytest.approx(bond.contact_kn * overlap, rel=1e-12)
+    assert bond.contact_kt == pytest.approx(k.shear)
+    # bending: k_r = rollingStiffness kn rmu^2 r_eff^2
+    reff = GLASS.radius / 2
+    assert bond.rolling_stiffness * bond.contact_kn * bond.rolling_friction**2 * reff**2 == pytest.approx(k.bending, rel=1e-12)
+    # dashpots 2 beta sqrt(M K), 2 eta sqrt(I_r k_r) = 2 beta sqrt(J K_n I)
+    mass, inertia = ratio * GLASS.mass, ratio * GLASS.moment_of_inertia
+    assert bond.contact_gamman == pytest.approx(2 * beta * math.sqrt(mass * k.axial))
+    assert bond.contact_gammat == pytest.approx(2 * beta * math.sqrt(mass * k.shear))
+    rolling_inertia = ROLLING_INERTIA_FACTOR * GLASS.mass * GLASS.radius**2
+    assert 2 * bond.rolling_damping * math.sqrt(rolling_inertia * k.bending) == pytest.approx(
+        2 * beta * math.sqrt(inertia * k.bending)
+    )
+
+
+def test_impossible_preload_is_refused():
+    with pytest.raises(ValueError, match="harmonic rest length"):
+        bond_parameters(GLASS, 1e9, 0.0, "full", GluedBondModel(overlap=0.45, contact_share=0.99))
+
+
+def _atoms(text: str) -> np.ndarray:
+    lines = text.splitlines()
+    start = lines.index("Atoms") + 2
+    end = lines.index("Bonds") - 1
+    return np.array([[float(v) for v in line.split()] for line in lines[start:end]])
+
+
+@pytest.mark.parametrize("geometry", ["head_on", "crosswise", "chain"])
+def test_data_file_geometry(geometry):
+    case = Case(geometry, 11, GLASS, 1e9, 1.0, "full", 2.0)
+    atoms = _atoms(data_file(case))
+    n_fibers = 1 if geometry == "chain" else 2
+    assert len(atoms) == 11 * n_fibers
+    assert f"{10 * n_fibers} bonds" in data_file(case)
+    positions = atoms[:, 2:5]
+    gaps = np.linalg.norm(np.diff(positions[:11], axis=0), axis=1)
+    np.testing.assert_allclose(gaps, case.bond.spacing, rtol=1e-12)
+    if n_fibers == 2:
+        distance = np.min(np.linalg.norm(positions[:11, None] - positions[None, 11:], axis=2))
+        assert distance == pytest.approx(2 * GLASS.radius * (1 + case.gap / 2), rel=1e-9)
+
+
+def test_chain_velocities_have_no_rigid_motion():
+    case = Case("chain", 11, GLASS, 1e9, 0.0, "full", 1e-3, seed=4)
+    v = case.chain_velocities()
+    assert abs(v.mean()) < 1e-18
+    assert np.sqrt(np.mean(v**2)) == pytest.approx(1e-3)
+    commands = setup_commands(case, 1e-7)
+    assert sum(c.startswith("set atom") for c in commands) == 11
+
+
+def test_input_script_runs_the_whole_case():
+    case = Case("head_on", 11, GLASS, 1e9, 0.0, "full", 1.0, gap=0.1)
+    text = input_script(case, 1e-7, 500)
+    assert f"run {case.approach_steps(1e-7) + 500}" in text
+    assert case.approach_steps(1e-7) == math.ceil(0.1e-3 / 1e-7)
+    assert "pair_style gran model hooke/stiffness" in text
