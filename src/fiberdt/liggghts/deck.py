@@ -217,3 +217,42 @@ def write_case(case: Case, directory: str | Path, dt: float, steps: int, **kwarg
     script = directory / "in.fibers"
     script.write_text(input_script(case, dt, steps, **kwargs))
     return script
+
+
+def main(argv=None) -> None:
+    """Write one case of a study as a deck to run by hand with ``liggghts``."""
+    import argparse
+
+    from ..amplification import derived_maps
+    from ..config import load_config
+    from ..config import material as study_material
+    from .doe import predicted_step, settings_from_config
+
+    parser = argparse.ArgumentParser(
+        prog="python -m fiberdt.liggghts.deck",
+        description="Write one LIGGGHTS case of a study (in.fibers + fibers.data); run it with: liggghts -in in.fibers",
+    )
+    parser.add_argument("--config", default="config/config.yaml")
+    parser.add_argument("--youngs-modulus", type=float, default=1e9, help="Pa")
+    parser.add_argument("--beta", type=float, default=0.0)
+    parser.add_argument("--velocity", type=float, default=1.0, help="impact (closing) speed, m/s")
+    parser.add_argument("--damping-mass", choices=["full", "effective"], default=None)
+    parser.add_argument("--geometry", choices=GEOMETRIES, default=None)
+    parser.add_argument("--dt", type=float, default=None, help="s; default 0.9 x the vv prediction")
+    parser.add_argument("--steps", type=int, default=None, help="after contact; default from the config")
+    parser.add_argument("--dump-every", type=int, default=0)
+    parser.add_argument("--out", default="liggghts-case")
+    args = parser.parse_args(argv)
+    study = load_config(args.config)
+    setup, settings = settings_from_config(study)
+    mat = study_material(study)
+    damping_mass = args.damping_mass or (study["damping_mass"] if isinstance(study["damping_mass"], str) else study["damping_mass"][0])
+    case = setup.case(mat, args.youngs_modulus, args.beta, damping_mass, args.velocity, geometry=args.geometry)
+    prediction = predicted_step(derived_maps("vv"), mat, args.youngs_modulus, args.beta, damping_mass, setup.spheres)
+    dt = args.dt if args.dt is not None else 0.9 * prediction
+    script = write_case(case, args.out, dt, args.steps or settings.steps, dump_every=args.dump_every)
+    print(f"wrote {script} (dt = {dt:.6g} s; vv prediction {prediction:.6g} s); run: cd {args.out} && liggghts -in in.fibers")
+
+
+if __name__ == "__main__":
+    main()
