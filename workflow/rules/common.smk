@@ -1,6 +1,7 @@
 # Shared definitions: wildcard constraints, the study's derived lists, and
 # the target lists of `rule all`.
-from fiberdt.config import damping_masses, hertz_velocity, section
+from fiberdt.config import damping_masses, hertz_velocity, levels, section
+from fiberdt.figures import reference_level
 from fiberdt.schemes import SCHEMES
 
 
@@ -14,6 +15,11 @@ wildcard_constraints:
 EIGEN = config["eigen"]
 LIGGGHTS = config["liggghts"]
 DAMPING_MASSES = damping_masses(config)
+
+
+#: The level at which figures fix E (for dt against beta) and beta (for dt against E).
+REFERENCE_E = reference_level(levels(config["doe"]["youngs_modulus"]))
+REFERENCE_BETA = reference_level(levels(config["doe"]["damping"]))
 
 
 def library(*modules):
@@ -76,6 +82,63 @@ def fit_input(wildcards):
     return "results/liggghts/doe.csv"
 
 
+def largest_eigen_cases():
+    """(scheme, N) of the figures: every scheme at the largest particle count."""
+    if not EIGEN["enabled"]:
+        return []
+    return [(scheme, max(EIGEN["particles"])) for scheme in EIGEN["schemes"]]
+
+
+def largest_eigen_files(pattern, damping_mass):
+    return [
+        pattern.format(damping_mass=damping_mass, scheme=s, n=n)
+        for s, n in largest_eigen_cases()
+    ]
+
+
+def alpha_table_files():
+    methods = [
+        m
+        for m, on in (("eigen", EIGEN["enabled"]), ("liggghts", LIGGGHTS["enabled"]))
+        if on
+    ]
+    return [f"results/tables/alpha_{m}.csv" for m in methods]
+
+
+def liggghts_inputs(**files):
+    """Named inputs that exist only when the study runs LIGGGHTS."""
+    return files if LIGGGHTS["enabled"] else {}
+
+
+def residual_keys():
+    keys = [("eigen", s, n) for s, n in largest_eigen_cases()]
+    if LIGGGHTS["enabled"]:
+        keys.append(("liggghts", "vv", LIGGGHTS["spheres_per_fiber"]))
+    return keys
+
+
+def residual_files(damping_mass):
+    return [
+        f"results/fits/{method}/{damping_mass}/{scheme}_n{n}_residuals.csv"
+        for method, scheme, n in residual_keys()
+    ]
+
+
+def figure_files():
+    names = []
+    if EIGEN["enabled"] or LIGGGHTS["enabled"]:
+        for dm in DAMPING_MASSES:
+            names += [
+                f"dt_vs_beta_{dm}",
+                f"dt_vs_youngs_modulus_{dm}",
+                f"alpha_vs_particles_{dm}",
+                f"residuals_{dm}",
+            ]
+    if LIGGGHTS["enabled"]:
+        names += ["velocity_effect", "bisection_history", "fibers"]
+    return [f"results/figures/{name}.{ext}" for name in names for ext in ("png", "pdf")]
+
+
 def all_outputs():
     outputs = ["results/provenance.yaml"]
     if EIGEN["enabled"]:
@@ -93,4 +156,5 @@ def all_outputs():
         )
         if LIGGGHTS["validation"]["enabled"]:
             outputs.append("results/liggghts/chain_validation.csv")
+    outputs += figure_files()
     return outputs
