@@ -12,16 +12,13 @@ import os
 from collections.abc import Mapping
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.patches import Circle
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
-
-from .io import atomic_path  # noqa: E402
-from .regression import model_ratio  # noqa: E402
+from .io import atomic_path
+from .regression import model_ratio
 
 #: One colour and label per method, kept across figures.
 STYLE = {

@@ -139,6 +139,18 @@ def figure_files():
     return [f"results/figures/{name}.{ext}" for name in names for ext in ("png", "pdf")]
 
 
+def notebook_files():
+    counts = EIGEN["particles"] if EIGEN["enabled"] else [LIGGGHTS["spheres_per_fiber"]]
+    if not (EIGEN["enabled"] or LIGGGHTS["enabled"]):
+        return []
+    return [
+        f"results/notebooks/compare_{dm}_n{n}.{ext}"
+        for dm in DAMPING_MASSES
+        for n in counts
+        for ext in ("ipynb", "html")
+    ]
+
+
 def all_outputs():
     outputs = ["results/provenance.yaml"]
     if EIGEN["enabled"]:
@@ -157,4 +169,5 @@ def all_outputs():
         if LIGGGHTS["validation"]["enabled"]:
             outputs.append("results/liggghts/chain_validation.csv")
     outputs += figure_files()
+    outputs += notebook_files()
     return outputs

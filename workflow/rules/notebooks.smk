@@ -1,0 +1,70 @@
+# Notebooks comparing the methods, executed by papermill (the template is an
+# input, the executed notebook an output), once per particle count and
+# damping convention, and rendered to HTML.
+import sys
+
+import yaml
+
+
+def notebook_parameters(wildcards):
+    """Notebook parameters as a YAML mapping for papermill's -y."""
+    n = int(wildcards.n)
+    values = {
+        "alpha_tables": alpha_table_files(),
+        "eigen_does": {
+            s: f"results/eigen/{wildcards.damping_mass}/{s}_n{n}.csv"
+            for s in (EIGEN["schemes"] if EIGEN["enabled"] else [])
+        },
+        "liggghts_doe": "results/liggghts/doe.csv" if LIGGGHTS["enabled"] else "",
+        "published": config["published_values"],
+    }
+    return yaml.safe_dump(values, default_flow_style=True, width=10**6).strip()
+
+
+rule notebook:
+    input:
+        template="notebooks/compare_methods.ipynb",
+        alpha=alpha_table_files(),
+        eigen=lambda wc: [
+            f"results/eigen/{wc.damping_mass}/{s}_n{wc.n}.csv"
+            for s in (EIGEN["schemes"] if EIGEN["enabled"] else [])
+        ],
+        published=config["published_values"],
+        code=library("comparison", "figures", "regression"),
+        **liggghts_inputs(liggghts="results/liggghts/doe.csv"),
+    output:
+        "results/notebooks/compare_{damping_mass}_n{n}.ipynb",
+    log:
+        "results/logs/notebook/compare_{damping_mass}_n{n}.log",
+    benchmark:
+        "results/benchmarks/notebook/compare_{damping_mass}_n{n}.tsv"
+    conda:
+        "../../envs/notebooks.yaml"
+    params:
+        parameters=notebook_parameters,
+        tmp=lambda wc, output: output[0] + ".tmp.ipynb",
+    shell:
+        "{sys.executable} -m papermill {input.template} {params.tmp} -k python3 --cwd . "
+        "-p n_particles {wildcards.n} -r damping_mass {wildcards.damping_mass} "
+        "-y '{params.parameters}' > {log} 2>&1 && mv {params.tmp} {output}"
+
+
+rule notebook_html:
+    input:
+        "results/notebooks/compare_{damping_mass}_n{n}.ipynb",
+    output:
+        report(
+            "results/notebooks/compare_{damping_mass}_n{n}.html",
+            caption="../report/notebook.rst",
+            category="Notebooks",
+        ),
+    log:
+        "results/logs/notebook_html/compare_{damping_mass}_n{n}.log",
+    benchmark:
+        "results/benchmarks/notebook_html/compare_{damping_mass}_n{n}.tsv"
+    conda:
+        "../../envs/notebooks.yaml"
+    shell:
+        "{sys.executable} -m jupyter nbconvert --to html --no-input --output compare_{wildcards.damping_mass}_n{wildcards.n}.tmp "
+        "--output-dir results/notebooks {input} > {log} 2>&1 "
+        "&& mv results/notebooks/compare_{wildcards.damping_mass}_n{wildcards.n}.tmp.html {output}"
