@@ -127,6 +127,8 @@ def check_config(config: dict) -> None:
         material(config)
     except ValueError as error:
         raise ConfigError(f"config key {error}") from None
+    if not (config["eigen"]["enabled"] or config["liggghts"]["enabled"]):
+        raise ConfigError("config keys eigen.enabled, liggghts.enabled: enable at least one method")
     if config["liggghts"]["enabled"]:
         from .liggghts.model import GluedBondModel, bond_parameters
 

@@ -170,4 +170,5 @@ def all_outputs():
             outputs.append("results/liggghts/chain_validation.csv")
     outputs += figure_files()
     outputs += notebook_files()
+    outputs.append("results/paper/paper.pdf")
     return outputs

@@ -23,6 +23,7 @@ def notebook_parameters(wildcards):
 
 rule notebook:
     input:
+        **liggghts_inputs(liggghts="results/liggghts/doe.csv"),
         template="notebooks/compare_methods.ipynb",
         alpha=alpha_table_files(),
         eigen=lambda wc: [
@@ -31,7 +32,6 @@ rule notebook:
         ],
         published=config["published_values"],
         code=library("comparison", "figures", "regression"),
-        **liggghts_inputs(liggghts="results/liggghts/doe.csv"),
     output:
         "results/notebooks/compare_{damping_mass}_n{n}.ipynb",
     log:

@@ -1,0 +1,100 @@
+# The paper: generated macros and tables from the results, then latexmk.
+import sys
+
+PAPER_BUILD = "results/paper/build"
+PAPER_FIGURES = [
+    "dt_vs_beta",
+    "dt_vs_youngs_modulus",
+    "alpha_vs_particles",
+    "residuals",
+]
+PAPER_LIGGGHTS_FIGURES = ["velocity_effect", "bisection_history", "fibers"]
+
+
+def paper_figures():
+    """Figure PDFs the paper includes, staged under fixed names."""
+    dm = DAMPING_MASSES[0]
+    figures = {f"fig_{n}": f"results/figures/{n}_{dm}.pdf" for n in PAPER_FIGURES}
+    if LIGGGHTS["enabled"]:
+        figures.update(
+            {f"fig_{n}": f"results/figures/{n}.pdf" for n in PAPER_LIGGGHTS_FIGURES}
+        )
+    return figures
+
+
+rule paper_inputs:
+    input:
+        **liggghts_inputs(
+            liggghts="results/liggghts/doe.csv",
+            velocity_effect="results/liggghts/velocity_effect.csv",
+        ),
+        **(
+            {"validation": "results/liggghts/chain_validation.csv"}
+            if LIGGGHTS["enabled"] and LIGGGHTS["validation"]["enabled"]
+            else {}
+        ),
+        alpha=alpha_table_files(),
+        eigen=largest_eigen_files(
+            "results/eigen/{damping_mass}/{scheme}_n{n}.csv", DAMPING_MASSES[0]
+        ),
+        published=config["published_values"],
+        provenance="results/provenance.yaml",
+        code=library("paper", "comparison", "tables"),
+    output:
+        numbers=f"{PAPER_BUILD}/numbers.tex",
+        derivations=f"{PAPER_BUILD}/derivations.tex",
+        published=f"{PAPER_BUILD}/published.tex",
+        validation=f"{PAPER_BUILD}/validation.tex",
+    log:
+        "results/logs/paper_inputs.log",
+    benchmark:
+        "results/benchmarks/paper_inputs.tsv"
+    conda:
+        "../../envs/fiberdt.yaml"
+    params:
+        config=config,
+        eigen_schemes=[s for s, _ in largest_eigen_cases()],
+    script:
+        "../scripts/paper_inputs.py"
+
+
+rule paper:
+    input:
+        **paper_figures(),
+        tex="paper/paper.tex",
+        bib="paper/references.bib",
+        numbers=f"{PAPER_BUILD}/numbers.tex",
+        derivations=f"{PAPER_BUILD}/derivations.tex",
+        published=f"{PAPER_BUILD}/published.tex",
+        validation=f"{PAPER_BUILD}/validation.tex",
+        tables=[f.replace(".csv", ".tex") for f in alpha_table_files()],
+        derivation=expand(
+            "results/derivation/{scheme}.tex",
+            scheme=EIGEN["schemes"] if EIGEN["enabled"] else [],
+        ),
+    output:
+        report(
+            "results/paper/paper.pdf",
+            caption="../report/paper.rst",
+            category="Paper",
+        ),
+    log:
+        "results/logs/paper.log",
+    benchmark:
+        "results/benchmarks/paper.tsv"
+    conda:
+        "../../envs/paper.yaml"
+    params:
+        build=PAPER_BUILD,
+        figures=lambda wc, input: " ".join(
+            f"&& cp {input[k]} {PAPER_BUILD}/{k}.pdf" for k in paper_figures()
+        ),
+        derivation=lambda wc, input: " ".join(
+            f"&& cp {f} {PAPER_BUILD}/derivation_{Path(f).stem}.tex"
+            for f in input.derivation
+        ),
+    shell:
+        "(cp {input.tex} {input.bib} {input.tables} {params.build}/ {params.figures} {params.derivation} "
+        "&& cd {params.build} && SOURCE_DATE_EPOCH=0 FORCE_SOURCE_DATE=1 "
+        "latexmk -pdf -interaction=nonstopmode -halt-on-error paper.tex "
+        "&& cp paper.pdf paper.pdf.tmp && mv paper.pdf.tmp ../paper.pdf) > {log} 2>&1"
