@@ -1,5 +1,10 @@
-# Shared definitions: wildcard constraints, the study's derived lists, and
-# the target lists of `rule all`.
+# Shared definitions: wildcard constraints, the study's derived lists, the
+# input functions of the rules, and the target lists of `rule all`.
+import sys
+from pathlib import Path
+
+import yaml
+
 from fiberdt.config import damping_masses, hertz_velocity, levels, section
 from fiberdt.figures import reference_level
 from fiberdt.schemes import SCHEMES
@@ -172,3 +177,39 @@ def all_outputs():
     outputs += notebook_files()
     outputs.append("results/paper/paper.pdf")
     return outputs
+
+
+def notebook_parameters(wildcards):
+    """Notebook parameters as a YAML mapping for papermill's -y."""
+    n = int(wildcards.n)
+    values = {
+        "alpha_tables": alpha_table_files(),
+        "eigen_does": {
+            s: f"results/eigen/{wildcards.damping_mass}/{s}_n{n}.csv"
+            for s in (EIGEN["schemes"] if EIGEN["enabled"] else [])
+        },
+        "liggghts_doe": "results/liggghts/doe.csv" if LIGGGHTS["enabled"] else "",
+        "published": config["published_values"],
+    }
+    return yaml.safe_dump(values, default_flow_style=True, width=10**6).strip()
+
+
+PAPER_BUILD = "results/paper/build"
+PAPER_FIGURES = [
+    "dt_vs_beta",
+    "dt_vs_youngs_modulus",
+    "alpha_vs_particles",
+    "residuals",
+]
+PAPER_LIGGGHTS_FIGURES = ["velocity_effect", "bisection_history", "fibers"]
+
+
+def paper_figures():
+    """Figure PDFs the paper includes, staged under fixed names."""
+    dm = DAMPING_MASSES[0]
+    figures = {f"fig_{n}": f"results/figures/{n}_{dm}.pdf" for n in PAPER_FIGURES}
+    if LIGGGHTS["enabled"]:
+        figures.update(
+            {f"fig_{n}": f"results/figures/{n}.pdf" for n in PAPER_LIGGGHTS_FIGURES}
+        )
+    return figures

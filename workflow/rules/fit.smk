@@ -25,7 +25,11 @@ rule alpha_table:
         fits=lambda wc: fit_files(wc.method),
         code=library("tables"),
     output:
-        csv="results/tables/alpha_{method}.csv",
+        csv=report(
+            "results/tables/alpha_{method}.csv",
+            caption="../report/alpha_table.rst",
+            category="Tables",
+        ),
         tex="results/tables/alpha_{method}.tex",
         md="results/tables/alpha_{method}.md",
     log:

@@ -38,7 +38,11 @@ rule liggghts_doe:
         shards=liggghts_shard_files,
     output:
         doe="results/liggghts/doe.csv",
-        velocity_effect="results/liggghts/velocity_effect.csv",
+        velocity_effect=report(
+            "results/liggghts/velocity_effect.csv",
+            caption="../report/velocity_effect_table.rst",
+            category="Tables",
+        ),
     log:
         "results/logs/liggghts_doe.log",
     benchmark:
@@ -54,7 +58,11 @@ rule liggghts_validation:
         maps="results/derivation/vv.json",
         code=LIGGGHTS_CODE,
     output:
-        "results/liggghts/chain_validation.csv",
+        report(
+            "results/liggghts/chain_validation.csv",
+            caption="../report/chain_validation.rst",
+            category="Tables",
+        ),
     log:
         "results/logs/liggghts_validation.log",
     benchmark:

@@ -1,26 +1,6 @@
 # Notebooks comparing the methods, executed by papermill (the template is an
 # input, the executed notebook an output), once per particle count and
 # damping convention, and rendered to HTML.
-import sys
-
-import yaml
-
-
-def notebook_parameters(wildcards):
-    """Notebook parameters as a YAML mapping for papermill's -y."""
-    n = int(wildcards.n)
-    values = {
-        "alpha_tables": alpha_table_files(),
-        "eigen_does": {
-            s: f"results/eigen/{wildcards.damping_mass}/{s}_n{n}.csv"
-            for s in (EIGEN["schemes"] if EIGEN["enabled"] else [])
-        },
-        "liggghts_doe": "results/liggghts/doe.csv" if LIGGGHTS["enabled"] else "",
-        "published": config["published_values"],
-    }
-    return yaml.safe_dump(values, default_flow_style=True, width=10**6).strip()
-
-
 rule notebook:
     input:
         **liggghts_inputs(liggghts="results/liggghts/doe.csv"),
@@ -41,10 +21,11 @@ rule notebook:
     conda:
         "../../envs/notebooks.yaml"
     params:
+        python=sys.executable,
         parameters=notebook_parameters,
         tmp=lambda wc, output: output[0] + ".tmp.ipynb",
     shell:
-        "{sys.executable} -m papermill {input.template} {params.tmp} -k python3 --cwd . "
+        "{params.python} -m papermill {input.template} {params.tmp} -k python3 --cwd . "
         "-p n_particles {wildcards.n} -r damping_mass {wildcards.damping_mass} "
         "-y '{params.parameters}' > {log} 2>&1 && mv {params.tmp} {output}"
 
@@ -64,7 +45,9 @@ rule notebook_html:
         "results/benchmarks/notebook_html/compare_{damping_mass}_n{n}.tsv"
     conda:
         "../../envs/notebooks.yaml"
+    params:
+        python=sys.executable,
     shell:
-        "{sys.executable} -m jupyter nbconvert --to html --no-input --output compare_{wildcards.damping_mass}_n{wildcards.n}.tmp "
+        "{params.python} -m jupyter nbconvert --to html --no-input --output compare_{wildcards.damping_mass}_n{wildcards.n}.tmp "
         "--output-dir results/notebooks {input} > {log} 2>&1 "
         "&& mv results/notebooks/compare_{wildcards.damping_mass}_n{wildcards.n}.tmp.html {output}"

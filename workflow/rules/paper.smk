@@ -1,27 +1,4 @@
 # The paper: generated macros and tables from the results, then latexmk.
-import sys
-
-PAPER_BUILD = "results/paper/build"
-PAPER_FIGURES = [
-    "dt_vs_beta",
-    "dt_vs_youngs_modulus",
-    "alpha_vs_particles",
-    "residuals",
-]
-PAPER_LIGGGHTS_FIGURES = ["velocity_effect", "bisection_history", "fibers"]
-
-
-def paper_figures():
-    """Figure PDFs the paper includes, staged under fixed names."""
-    dm = DAMPING_MASSES[0]
-    figures = {f"fig_{n}": f"results/figures/{n}_{dm}.pdf" for n in PAPER_FIGURES}
-    if LIGGGHTS["enabled"]:
-        figures.update(
-            {f"fig_{n}": f"results/figures/{n}.pdf" for n in PAPER_LIGGGHTS_FIGURES}
-        )
-    return figures
-
-
 rule paper_inputs:
     input:
         **liggghts_inputs(
@@ -85,7 +62,7 @@ rule paper:
     conda:
         "../../envs/paper.yaml"
     params:
-        build=PAPER_BUILD,
+        build=lambda wc, input: Path(input.numbers).parent,
         figures=lambda wc, input: " ".join(
             f"&& cp {input[k]} {PAPER_BUILD}/{k}.pdf" for k in paper_figures()
         ),
