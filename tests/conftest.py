@@ -39,3 +39,13 @@ def maps():
     from fiberdt.schemes import SCHEMES
 
     return {name: derived_maps(name) for name in SCHEMES}
+
+
+@pytest.fixture(scope="session")
+def smoke_run(tmp_path_factory):
+    """The smoke study, built once per test session in a scratch copy."""
+    from workflow_helpers import SMOKE, copy_repository, snakemake
+
+    workdir = copy_repository(tmp_path_factory.mktemp("smoke"))
+    snakemake(workdir, *SMOKE)
+    return workdir

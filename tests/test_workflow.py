@@ -12,18 +12,10 @@ from fiberdt.doe import eigen_doe
 from fiberdt.material import Material
 from fiberdt.regression import ALPHA_COLUMNS, fit_alpha
 
-from workflow_helpers import copy_repository, planned_jobs, snakemake
+from workflow_helpers import SMOKE, planned_jobs, snakemake
 
 pytestmark = pytest.mark.slow
 
-SMOKE = ["--configfile", "config/smoke.yaml"]
-
-
-@pytest.fixture(scope="module")
-def smoke_run(tmp_path_factory):
-    workdir = copy_repository(tmp_path_factory.mktemp("smoke"))
-    snakemake(workdir, *SMOKE)
-    return workdir
 
 
 def test_smoke_study_builds_the_eigen_results(smoke_run):

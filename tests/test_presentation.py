@@ -1,0 +1,133 @@
+"""Figures, notebooks, paper and report of the smoke study, and a study
+without LIGGGHTS, built by the workflow."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+
+import nbformat
+import pandas as pd
+import pytest
+
+from fiberdt.tables import ALPHA_FORMATS
+
+from workflow_helpers import SMOKE, copy_repository, planned_jobs, snakemake
+
+pytestmark = pytest.mark.slow
+
+FIGURES = ["dt_vs_beta_{dm}", "dt_vs_youngs_modulus_{dm}", "alpha_vs_particles_{dm}", "residuals_{dm}"]
+LIGGGHTS_FIGURES = ["velocity_effect", "bisection_history", "fibers"]
+
+
+def figure_paths(workdir, damping_masses, liggghts=True):
+    names = [f.format(dm=dm) for dm in damping_masses for f in FIGURES]
+    names += LIGGGHTS_FIGURES if liggghts else []
+    return [workdir / "results" / "figures" / f"{n}.{ext}" for n in names for ext in ("png", "pdf")]
+
+
+def alpha_strings(workdir, methods):
+    values = []
+    for method in methods:
+        table = pd.read_csv(workdir / "results" / "tables" / f"alpha_{method}.csv")
+        values += [ALPHA_FORMATS["alpha"].format(a) for a in table.alpha]
+    return values
+
+
+def pdf_text(path):
+    return subprocess.run(["pdftotext", "-layout", str(path), "-"], capture_output=True, text=True, check=True).stdout
+
+
+def test_smoke_builds_every_figure(smoke_run):
+    for path in figure_paths(smoke_run, ["full", "effective"]):
+        assert path.stat().st_size > 1000, path
+
+
+def test_notebooks_execute_and_show_the_alpha_table(smoke_run):
+    alphas = alpha_strings(smoke_run, ["eigen", "liggghts"])
+    for n in (5, 20):
+        for dm in ("full", "effective"):
+            stem = smoke_run / "results" / "notebooks" / f"compare_{dm}_n{n}"
+            notebook = nbformat.read(f"{stem}.ipynb", as_version=4)
+            assert notebook.metadata.kernelspec.name == "python3"
+            outputs = [o for c in notebook.cells if c.cell_type == "code" for o in c.outputs]
+            assert not [o for o in outputs if o.output_type == "error"]
+            html = "".join(o.get("data", {}).get("text/html", "") for o in outputs)
+            table = pd.read_csv(smoke_run / "results" / "tables" / "alpha_eigen.csv")
+            own = table[(table.n_particles == n) & (table.damping_mass == dm)]
+            for value in own.alpha:
+                assert ALPHA_FORMATS["alpha"].format(value) in html
+            assert any(o.get("data", {}).get("image/png") for o in outputs)
+            rendered = stem.with_suffix(".html").read_text()
+            assert "Against the published values" in rendered
+            assert sum(a in rendered for a in alphas) >= len(own)
+
+
+def test_paper_quotes_the_generated_alpha_values(smoke_run):
+    text = pdf_text(smoke_run / "results" / "paper" / "paper.pdf")
+    for value in alpha_strings(smoke_run, ["eigen", "liggghts"]):
+        assert value in text
+    assert "n/a" not in text.split("Against the published values")[0].split("The LIGGGHTS bisection")[1][:200]
+    assert "The LIGGGHTS bisection" in text
+
+
+def test_figures_are_identical_across_two_builds(smoke_run, tmp_path):
+    paths = figure_paths(smoke_run, ["full", "effective"])
+    for path in paths:
+        shutil.copy(path, tmp_path / path.name)
+    rules = sorted({f"fig_{p.stem.removesuffix('_full').removesuffix('_effective')}" for p in paths})
+    snakemake(smoke_run, *SMOKE, "--forcerun", *rules, "--until", *rules)
+    for path in paths:
+        assert path.read_bytes() == (tmp_path / path.name).read_bytes(), path.name
+
+
+def test_editing_the_notebook_template_reruns_no_doe(smoke_run):
+    """Snakemake compares checksums, so a bare touch reruns nothing; an
+    edited template reruns the notebooks and nothing upstream."""
+    template = smoke_run / "notebooks" / "compare_methods.ipynb"
+    original = template.read_bytes()
+    notebook = nbformat.read(template, as_version=4)
+    notebook.cells.append(nbformat.v4.new_markdown_cell("A reviewer's note."))
+    nbformat.write(notebook, template)
+    try:
+        jobs = planned_jobs(snakemake(smoke_run, *SMOKE, "-n"))
+    finally:
+        template.write_bytes(original)
+    assert set(jobs) <= {"notebook", "notebook_html", "study"}
+    assert jobs["notebook"] == 4 and jobs["notebook_html"] == 4
+
+
+def test_snakemake_report(smoke_run):
+    snakemake(smoke_run, *SMOKE, "--report", "results/report.html")
+    report = (smoke_run / "results" / "report.html").read_text(errors="replace")
+    assert "Figures" in report and "Tables" in report
+
+
+EIGEN_ONLY = """\
+damping_mass: full
+doe:
+  youngs_modulus: {start: 1.0e+9, stop: 1.0e+10, levels: 2}
+  damping: {start: 0.0, stop: 200.0, levels: 4}
+eigen:
+  particles: [6]
+liggghts: {enabled: false}
+"""
+
+
+def test_a_study_without_liggghts_builds_figures_notebooks_and_paper(tmp_path):
+    workdir = copy_repository(tmp_path)
+    (workdir / "config" / "eigen_only.yaml").write_text(EIGEN_ONLY)
+    snakemake(workdir, "--configfile", "config/eigen_only.yaml")
+    for path in figure_paths(workdir, ["full"], liggghts=False):
+        assert path.exists(), path
+    assert not (workdir / "results" / "liggghts").exists()
+    assert not (workdir / "results" / "figures" / "fibers.png").exists()
+    notebook = nbformat.read(workdir / "results" / "notebooks" / "compare_full_n6.ipynb", as_version=4)
+    assert not [o for c in notebook.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
+    text = pdf_text(workdir / "results" / "paper" / "paper.pdf")
+    for value in alpha_strings(workdir, ["eigen"]):
+        assert value in text
+    assert "The LIGGGHTS bisection" not in text
+    params = json.loads(json.dumps(notebook.cells[1].source))
+    assert "liggghts_doe" in params
