@@ -21,7 +21,7 @@ export JUPYTER_DATA_DIR := $(CURDIR)/.cache/jupyter/data
 export IPYTHONDIR := $(CURDIR)/.cache/ipython
 export OMPI_MCA_ess_singleton_isolated := 1
 
-.PHONY: setup debian reproduce test lock lint clean
+.PHONY: setup debian reproduce test lock lint rulegraph report clean
 .DEFAULT_GOAL := reproduce
 
 setup: debian $(VENV)/.installed
@@ -52,6 +52,14 @@ test: setup
 lint: setup
 	$(BIN)/snakemake --lint
 	$(BIN)/snakefmt --check Snakefile workflow
+
+# The README's picture of the rules.
+rulegraph: setup
+	$(BIN)/snakemake --rulegraph 2>/dev/null | sed -n '/^digraph/,$$p' | dot -Tsvg > docs/rulegraph.svg
+
+# The Snakemake report of the results (run after `make reproduce`).
+report: setup
+	$(BIN)/snakemake --report results/report.html
 
 # Regenerate requirements.lock from pyproject.toml (needs network and uv).
 lock:
