@@ -150,3 +150,28 @@ def test_dense_solver_serves_systems_that_do_not_split(maps):
 def test_unknown_solver_is_an_error(maps):
     with pytest.raises(ValueError, match="known solvers: modal, dense"):
         critical_time_step(maps["vv"], Chain(3, 1.0, 0.0), "qr")
+
+
+def _first_crossing_by_scan(mode_maps, zeta, x_max=4.0, points=4000):
+    """Oracle: scan the spectral radius of the 2x2 mode matrix on a fine
+    grid, then bisect the first crossing of 1 + 1e-12."""
+    xs = np.linspace(x_max / points, x_max, points)
+    rho = [np.abs(np.linalg.eigvals(mode_maps.mode_matrix(x, zeta))).max() for x in xs]
+    first = next(i for i, r in enumerate(rho) if r > 1 + 1e-12)
+    lo, hi = (xs[first - 1] if first else 0.0), xs[first]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if np.abs(np.linalg.eigvals(mode_maps.mode_matrix(mid, zeta))).max() > 1 + 1e-12:
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.3, 0.7, 1.0, 2.5, 8.0])
+def test_vv_paper_mode_bound_equals_spectral_radius_scan(maps, zeta):
+    """The slides' closure has no closed form here: its bound (roots of the
+    derived cubic and quartic conditions, pruned by Descartes' rule) against
+    a direct scan of the spectral radius."""
+    bound = mode_critical_omega_dt(maps["vv_paper"], [zeta])[0]
+    assert bound == pytest.approx(_first_crossing_by_scan(maps["vv_paper"], zeta), rel=1e-6)

@@ -40,20 +40,38 @@ def _trim_leading_zeros(coefficients: np.ndarray) -> np.ndarray:
     return np.where(nonzero.any(axis=1), degree, -1)
 
 
-def _smallest_positive_real_root(coefficients: np.ndarray) -> np.ndarray:
+def _no_root_below(coefficients: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """Rows that certainly have no root in ``(0, upper)``: Descartes' rule of
+    signs on ``(1 + y)^d p(upper / (1 + y))``, whose positive roots are the
+    roots of ``p`` in ``(0, upper)``. No sign change means none."""
+    d = coefficients.shape[1] - 1
+    finite = np.isfinite(upper)
+    scale = np.where(finite, upper, 1.0)[:, None] ** np.arange(d + 1)
+    binomial = np.array([[math.comb(d - i, k) for k in range(d + 1)] for i in range(d + 1)], dtype=float)
+    transformed = (coefficients * scale) @ binomial
+    signs = np.sign(transformed)
+    changes = np.zeros(len(coefficients), dtype=int)
+    previous = np.zeros(len(coefficients))
+    for k in range(d + 1):
+        current = signs[:, k]
+        changes += (current != 0) & (previous != 0) & (current != previous)
+        previous = np.where(current != 0, current, previous)
+    return finite & (changes == 0)
+
+
+def _smallest_positive_real_root(coefficients: np.ndarray, upper: np.ndarray | None = None) -> np.ndarray:
     """Per row of ``coefficients`` (lowest power first), the smallest real root
-    ``> 0``, or ``inf``. Roots at exactly 0 are divided out first."""
-    rows = coefficients.shape[0]
-    result = np.full(rows, np.inf)
+    ``> 0``, or ``inf``. Roots at exactly 0 are divided out first. Rows with
+    no root below ``upper`` (when given) may report ``inf`` without a solve:
+    the caller only needs roots below its current bound."""
+    result = np.full(coefficients.shape[0], np.inf)
     # Exact zeros at x = 0 come from exact zero coefficients: divide them out
     # so that round-off cannot turn a root at 0 into a tiny positive one.
     coefficients = coefficients.copy()
     lowest = np.argmax(coefficients != 0, axis=1)
     for k in np.unique(lowest[lowest > 0]):
-        rows = lowest == k
-        coefficients[rows] = np.concatenate(
-            [coefficients[rows, k:], np.zeros((rows.sum(), k))], axis=1
-        )
+        shift = lowest == k
+        coefficients[shift] = np.concatenate([coefficients[shift, k:], np.zeros((shift.sum(), k))], axis=1)
     degree = _trim_leading_zeros(coefficients)
     for d in np.unique(degree):
         if d <= 0:
@@ -71,6 +89,13 @@ def _smallest_positive_real_root(coefficients: np.ndarray) -> np.ndarray:
             with np.errstate(divide="ignore", invalid="ignore"):
                 roots = np.stack([q / a, cc / q], axis=1)
         else:
+            if upper is not None:
+                # eigen solves are the cost of the modal path: skip rows that
+                # cannot lower the bound
+                keep = ~_no_root_below(c, upper[idx])
+                idx, c = idx[keep], c[keep]
+                if not len(idx):
+                    continue
             monic = c[:, :-1] / c[:, -1:]
             companion = np.zeros((len(idx), d, d))
             companion[:, 1:, :-1] = np.eye(d - 1)
@@ -98,8 +123,9 @@ def _newton_polish(coefficients: np.ndarray, roots: np.ndarray, steps: int = 2) 
     return roots
 
 
-def _condition_first_negative(condition: Condition, zeta: np.ndarray) -> np.ndarray:
-    """First ``x > 0`` at which ``condition(x, zeta)`` turns negative."""
+def _condition_first_negative(condition: Condition, zeta: np.ndarray, upper: np.ndarray | None = None) -> np.ndarray:
+    """First ``x > 0`` at which ``condition(x, zeta)`` turns negative (rows
+    where that is at or above ``upper`` may report ``inf``)."""
     sign_after_zero = np.full(zeta.shape, math.copysign(1.0, condition.constant))
     vanishes = np.zeros(zeta.shape, dtype=bool)
     first_root = np.full(zeta.shape, np.inf)
@@ -110,7 +136,7 @@ def _condition_first_negative(condition: Condition, zeta: np.ndarray) -> np.ndar
         lowest = coefficients[np.arange(len(zeta)), np.argmax(nonzero, axis=1)]
         sign_after_zero *= np.sign(lowest) ** factor.multiplicity
         if factor.multiplicity % 2 == 1 and coefficients.shape[1] > 1:
-            first_root = np.minimum(first_root, _smallest_positive_real_root(coefficients))
+            first_root = np.minimum(first_root, _smallest_positive_real_root(coefficients, upper))
     return np.where(vanishes, np.inf, np.where(sign_after_zero < 0, 0.0, first_root))
 
 
@@ -120,9 +146,14 @@ def mode_critical_omega_dt(maps: AmplificationMaps, zeta) -> np.ndarray:
     (0 if the scheme is unstable at every step, ``inf`` if at none)."""
     zeta = np.atleast_1d(np.asarray(zeta, dtype=float))
     result = np.full(zeta.shape, np.inf)
-    for condition in maps.conditions:
-        if not condition.identically_zero:
-            result = np.minimum(result, _condition_first_negative(condition, zeta))
+    # cheap (low degree) conditions first: their bound prunes the eigen
+    # solves of the cubic and quartic ones
+    conditions = sorted(
+        (c for c in maps.conditions if not c.identically_zero),
+        key=lambda c: max((f.coefficients.shape[0] for f in c.factors), default=0),
+    )
+    for condition in conditions:
+        result = np.minimum(result, _condition_first_negative(condition, zeta, result))
     return result
 
 
