@@ -104,6 +104,27 @@ def reference_level(values) -> float:
     return float(values[len(values) // 2])
 
 
+def _fitted_curve(ax, data: pd.DataFrame, alpha: float | None, color: str) -> None:
+    """The fitted ``dt_Guo / (1 + alpha beta)`` over the beta range of ``data``."""
+    if alpha is None:
+        return
+    beta = np.linspace(data.beta.min(), data.beta.max(), 200)
+    ax.plot(beta, data.dt_guo.iloc[0] * model_ratio(alpha, beta), color=color, linewidth=0.8)
+
+
+def _liggghts_points(ax, liggghts: pd.DataFrame, x: str, scale: float = 1.0) -> pd.DataFrame:
+    """LIGGGHTS critical steps against ``x``, one marker fill per velocity;
+    returns the rows of the last velocity."""
+    style = STYLE["liggghts"]
+    for k, velocity in enumerate(sorted(liggghts.velocity.unique())):
+        data = liggghts[liggghts.velocity == velocity].sort_values(x)
+        ax.plot(
+            data[x] * scale, data.dt_crit, marker=style["marker"], color=style["color"], linestyle="none",
+            fillstyle="full" if k == 0 else "none", label=f"{style['label']}, {velocity:g} m/s",
+        )
+    return data
+
+
 @_rc
 def dt_vs_beta(
     eigen: Mapping[tuple[str, int], pd.DataFrame],
@@ -123,25 +144,13 @@ def dt_vs_beta(
         style = STYLE[scheme]
         positive = data[data.dt_crit > 0]
         ax.plot(positive.beta, positive.dt_crit, marker=style["marker"], color=style["color"], linestyle="none", label=f"{style['label']}, N={n}")
-        alpha = _alpha(alpha_table, "eigen", scheme, n)
-        if alpha is not None:
-            beta = np.linspace(data.beta.min(), data.beta.max(), 200)
-            ax.plot(beta, data.dt_guo.iloc[0] * model_ratio(alpha, beta), color=style["color"], linewidth=0.8)
+        _fitted_curve(ax, data, _alpha(alpha_table, "eigen", scheme, n), style["color"])
         references = data.iloc[0]
     if liggghts is not None and len(liggghts):
         e = _nearest(liggghts.youngs_modulus, youngs_modulus)
-        style = STYLE["liggghts"]
-        velocities = sorted(liggghts.velocity.unique())
-        for k, velocity in enumerate(velocities):
-            data = liggghts[(liggghts.youngs_modulus == e) & (liggghts.velocity == velocity)].sort_values("beta")
-            ax.plot(
-                data.beta, data.dt_crit, marker=style["marker"], color=style["color"], linestyle="none",
-                fillstyle="full" if k == 0 else "none", label=f"{style['label']}, {velocity:g} m/s",
-            )
+        data = _liggghts_points(ax, liggghts[liggghts.youngs_modulus == e], "beta")
         alpha = _alpha(alpha_table, "liggghts", "vv", liggghts_particles) if liggghts_particles else None
-        if alpha is not None:
-            beta = np.linspace(data.beta.min(), data.beta.max(), 200)
-            ax.plot(beta, data.dt_guo.iloc[0] * model_ratio(alpha, beta), color=style["color"], linewidth=0.8)
+        _fitted_curve(ax, data, alpha, STYLE["liggghts"]["color"])
         if references is None:
             references = data.iloc[0]
     if references is not None:
@@ -172,14 +181,8 @@ def dt_vs_youngs_modulus(
         ax.plot(data.youngs_modulus / 1e9, data.dt_crit, marker=style["marker"], color=style["color"], label=f"{style['label']}, N={n}")
         references = data
     if liggghts is not None and len(liggghts):
-        style = STYLE["liggghts"]
         b = _nearest(liggghts.beta, beta)
-        for k, velocity in enumerate(sorted(liggghts.velocity.unique())):
-            data = liggghts[(liggghts.beta == b) & (liggghts.velocity == velocity)].sort_values("youngs_modulus")
-            ax.plot(
-                data.youngs_modulus / 1e9, data.dt_crit, marker=style["marker"], color=style["color"], linestyle="none",
-                fillstyle="full" if k == 0 else "none", label=f"{style['label']}, {velocity:g} m/s",
-            )
+        data = _liggghts_points(ax, liggghts[liggghts.beta == b], "youngs_modulus", scale=1e-9)
         if references is None:
             references = data
     if references is not None:
