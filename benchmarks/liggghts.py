@@ -46,7 +46,7 @@ def bisection_runs(worker, study, maps):
     counts = {"bracketed": [], "blind": []}
     agree = []
     for beta in levels(study["doe"]["damping"]):
-        for velocity in study["doe"]["velocity"]:
+        for velocity in study["liggghts"]["velocities"]:
             case = setup.case(mat, youngs_modulus, float(beta), "full", float(velocity))
             guess = predicted_step(maps, mat, youngs_modulus, float(beta), "full", setup.spheres)
             results = {}

@@ -9,7 +9,6 @@ damping_mass: full    # full | effective (SPEC.md section 1); a list runs both
 doe:
   youngs_modulus: {start: 1.0e+9, stop: 1.0e+10, levels: 15}   # Pa
   damping: {start: 0.0, stop: 200.0, levels: 15}               # beta
-  velocity: [1.0, 100.0]                                       # m/s
 eigen:
   particles: [10, 100, 500]
   schemes: [euler, vv_paper, vv]
@@ -17,6 +16,7 @@ eigen:
 liggghts:
   geometry: head_on        # head_on | crosswise
   spheres_per_fiber: 11
+  velocities: [1.0, 100.0]  # m/s, impact (closing) speed
   steps: 4000              # simulated after contact, per run
   ke_tolerance: 1.0e-6     # a run fails when KE > (1 + tol) x initial KE
   shards: 4                # separate Snakemake jobs

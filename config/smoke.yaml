@@ -7,7 +7,6 @@ damping_mass: [full, effective]
 doe:
   youngs_modulus: {start: 1.0e+9, stop: 1.0e+10, levels: 3}
   damping: {start: 0.0, stop: 200.0, levels: 5}
-  velocity: [1.0, 100.0]
 eigen:
   particles: [5, 20]
   schemes: [euler, vv_paper, vv]
@@ -15,6 +14,7 @@ eigen:
 liggghts:
   geometry: head_on
   spheres_per_fiber: 5
+  velocities: [1.0, 100.0]
   steps: 1500
   shards: 2
   validation:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import signal
@@ -124,3 +125,12 @@ def test_missing_liggghts_gives_the_install_hint(monkeypatch, tmp_path):
 
 def test_liggghts_is_installed():
     assert shutil.which("liggghts"), "make setup installs Debian's liggghts"
+
+
+def test_simulated_time_replaces_steps(worker, vv):
+    case = Case("chain", 5, GLASS, E, 1.0, "full", 1e-3)
+    prediction = predicted_step(vv, GLASS, E, 1.0, "full", 5)
+    settings = BisectionSettings(time=300 * prediction, tolerance=1e-2)
+    result = bisect_case(worker, case, prediction, settings)
+    stable = [t for t in result.trials if t.stable]
+    assert stable and all(t.steps == math.ceil(settings.time / t.dt) for t in stable)

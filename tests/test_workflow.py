@@ -62,7 +62,7 @@ def test_eigen_csv_equals_the_library(smoke_run):
 def test_smoke_study_builds_the_liggghts_results(smoke_run):
     config = load_config(smoke_run / "config" / "smoke.yaml")
     doe = pd.read_csv(smoke_run / "results" / "liggghts" / "doe.csv")
-    points = 3 * 5 * len(config["doe"]["velocity"]) * 2  # E x beta x v x damping conventions
+    points = 3 * 5 * len(config["liggghts"]["velocities"]) * 2  # E x beta x v x damping conventions
     assert len(doe) == points
     for column in ("youngs_modulus", "beta", "velocity", "geometry", "dt_crit", "dt_guo", "runs", "steps", "wall_s", "verdict_history"):
         assert column in doe.columns

@@ -163,8 +163,8 @@ def damping_masses(config: dict) -> list[str]:
 
 def hertz_velocity(config: dict) -> float:
     """Velocity for the Hertz reference step of the eigen tables: the largest
-    impact velocity of the DOE (the smallest, most conservative Hertz step)."""
-    return float(max(config["doe"]["velocity"]))
+    impact velocity of the study (the smallest, most conservative Hertz step)."""
+    return float(max(config["liggghts"]["velocities"]))
 
 
 def canonical_hash(data) -> str:

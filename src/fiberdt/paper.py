@@ -87,7 +87,7 @@ def numbers(
         _macro("Betamin", f"{doe['damping']['start']:g}"),
         _macro("Betamax", f"{doe['damping']['stop']:g}"),
         _macro("Betalevels", doe["damping"]["levels"]),
-        _macro("Velocities", _list(doe["velocity"])),
+        _macro("Velocities", _list(config["liggghts"]["velocities"])),
         _macro("ParticleCounts", _list(config["eigen"]["particles"], "{:d}")),
         _macro("DampingMass", dm),
         _macro("Solver", config["eigen"]["solver"]),

@@ -6,6 +6,8 @@ rule provenance:
         "results/provenance.yaml",
     log:
         "results/logs/provenance.log",
+    benchmark:
+        "results/benchmarks/provenance.tsv"
     conda:
         "../../envs/fiberdt.yaml"
     params:

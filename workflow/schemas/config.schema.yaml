@@ -61,13 +61,6 @@ properties:
       damping:
         $ref: "#/$defs/range"
         default: {start: 0.0, stop: 200.0, levels: 15}
-      velocity:
-        description: Impact velocities of the LIGGGHTS method, m/s; the largest also sets the Hertz step of the eigen tables.
-        type: array
-        items: {type: number, exclusiveMinimum: 0}
-        minItems: 1
-        uniqueItems: true
-        default: [1.0, 100.0]
   eigen:
     description: The eigenvalue method on an axial chain (SPEC.md sections 3-5).
     type: object
@@ -105,12 +98,24 @@ properties:
         enum: [head_on, crosswise]
         default: head_on
       spheres_per_fiber: {type: integer, minimum: 2, default: 11}
+      velocities:
+        description: Impact (closing) velocities of the DOE, m/s; the largest also sets the Hertz step of the eigen tables.
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 1
+        uniqueItems: true
+        default: [1.0, 100.0]
       gap: {type: number, exclusiveMinimum: 0, default: 0.001, description: initial gap between the fibers in radii}
       steps:
-        description: steps simulated after contact, per run
+        description: steps simulated after contact, per run (unless time is set)
         type: integer
         minimum: 1
         default: 4000
+      time:
+        description: time simulated after contact, per run, s; replaces steps when set
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
       chunk_steps: {type: integer, minimum: 1, default: 10, description: steps between kinetic energy checks}
       ke_tolerance:
         description: a run fails when KE exceeds (1 + ke_tolerance) x initial KE

@@ -16,7 +16,7 @@ setup, settings = settings_from_config(study)
 points = doe_points(
     levels(study["doe"]["youngs_modulus"]),
     levels(study["doe"]["damping"]),
-    study["doe"]["velocity"],
+    study["liggghts"]["velocities"],
 )
 shard = shard_points(points, int(snakemake.wildcards.shard), int(snakemake.wildcards.shards))
 log.info("shard %s of %s: %d points", snakemake.wildcards.shard, snakemake.wildcards.shards, len(shard))

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -59,6 +60,7 @@ VALIDATION_COLUMNS = [
 @dataclass(frozen=True)
 class BisectionSettings:
     steps: int = 4000  # after contact
+    time: float | None = None  # after contact, s; replaces steps when set
     chunk: int = 10
     ke_tolerance: float = 1e-6
     tolerance: float = 1e-3
@@ -105,6 +107,7 @@ def settings_from_config(config: dict) -> tuple[FiberSetup, BisectionSettings]:
     )
     settings = BisectionSettings(
         steps=lig["steps"],
+        time=lig["time"],
         chunk=lig["chunk_steps"],
         ke_tolerance=lig["ke_tolerance"],
         tolerance=bis["tolerance"],
@@ -134,7 +137,8 @@ def predicted_step(maps: AmplificationMaps, material: Material, youngs_modulus: 
 
 def bisect_case(worker: Worker, case: Case, guess: float, settings: BisectionSettings) -> BisectionResult:
     def verdict(dt: float):
-        return worker.run(run_request(case, dt, settings.steps, chunk=settings.chunk, ke_tolerance=settings.ke_tolerance))
+        steps = settings.steps if settings.time is None else math.ceil(settings.time / dt)
+        return worker.run(run_request(case, dt, steps, chunk=settings.chunk, ke_tolerance=settings.ke_tolerance))
 
     start_guess = guess if settings.start == "bracketed" else settings.blind_first_guess
     return bisect_critical_step(
