@@ -262,4 +262,11 @@ def to_latex(derivation: Derivation) -> str:
         rows.append(f"{label.replace('a0', 'a_0').replace('a1', 'a_1')} &= {body} \\geq 0")
     lines.append(" \\\\\n".join(rows))
     lines.append("\\end{align}")
+    roots = sorted({sp.simplify(r) for r in closed_form_bounds(derivation)}, key=sp.default_sort_key)
+    if roots:
+        listed = ", ".join(f"${sp.latex(r)}$" for r in roots)
+        lines.append(
+            "The critical $x_c = \\omega\\Delta t_c$ is the first $x > 0$ at which a condition turns "
+            f"negative; the factors of degree at most two vanish at {listed}."
+        )
     return "\n".join(lines) + "\n"
