@@ -262,7 +262,15 @@ def to_latex(derivation: Derivation) -> str:
         rows.append(f"{label.replace('a0', 'a_0').replace('a1', 'a_1')} &= {body} \\geq 0")
     lines.append(" \\\\\n".join(rows))
     lines.append("\\end{align}")
-    roots = sorted({sp.simplify(r) for r in closed_form_bounds(derivation)}, key=sp.default_sort_key)
+    # only roots that are positive somewhere can bound a step
+    roots = sorted(
+        {
+            sp.simplify(r)
+            for r in closed_form_bounds(derivation)
+            if any(complex(r.subs(ZETA, z)).real > 0 for z in (0.25, 0.5, 2.0, 8.0))
+        },
+        key=sp.default_sort_key,
+    )
     if roots:
         listed = ", ".join(f"${sp.latex(r)}$" for r in roots)
         lines.append(
