@@ -229,17 +229,19 @@ def alpha_vs_particles(alpha_table: pd.DataFrame, published: pd.DataFrame | None
 
 @_rc
 def residuals(fits: Mapping[tuple[str, str, int], pd.DataFrame]) -> plt.Figure:
-    """Residuals of dt/dt_Guo against beta, per fit: ``fits`` maps
+    """Relative residuals of dt/dt_Guo against beta, per fit: ``fits`` maps
     (method, scheme, n) to a residual table."""
     fig, axes = _figure(2.8, ncols=2, width=2 * COLUMN_WIDTH)
     for ax, fit in zip(axes, ("linearized", "nonlinear"), strict=True):
         for (method, scheme, n), table in sorted(fits.items()):
             style = STYLE["liggghts" if method == "liggghts" else scheme]
             rows = table[(table.fit == fit) & table.used]
-            ax.plot(rows.beta, rows.residual, marker=style["marker"], color=style["color"], linestyle="none", alpha=0.7, label=f"{style['label']}, N={n}")
+            # relative to the observation: dt/dt_Guo spans three decades
+            relative = 100 * rows.residual / rows.observed
+            ax.plot(rows.beta, relative, marker=style["marker"], color=style["color"], linestyle="none", alpha=0.7, label=f"{style['label']}, N={n}")
         ax.axhline(0.0, color="0.3", linewidth=0.8)
         ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
-        ax.set_ylabel(r"residual of $\Delta t_c/\Delta t_{Guo}$ (-)")
+        ax.set_ylabel(r"(observed $-$ fitted) / observed (%)")
         ax.set_title(f"{fit} fit")
     _legend_below(fig, axes[0], ncol=4)
     return fig
