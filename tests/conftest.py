@@ -22,7 +22,7 @@ os.environ.setdefault("PIP_CACHE_DIR", str(_CACHE / "pip"))
 
 from hypothesis import settings  # noqa: E402
 
-settings.register_profile("default", deadline=None, max_examples=40, database=None)
+settings.register_profile("default", deadline=None, max_examples=40, database=None, derandomize=True)
 settings.load_profile("default")
 
 REPO = Path(__file__).resolve().parents[1]

@@ -134,3 +134,20 @@ def test_simulated_time_replaces_steps(worker, vv):
     result = bisect_case(worker, case, prediction, settings)
     stable = [t for t in result.trials if t.stable]
     assert stable and all(t.steps == math.ceil(settings.time / t.dt) for t in stable)
+
+
+def test_dump_of_a_crosswise_impact_is_drawn(tmp_path, vv):
+    from fiberdt import figures
+
+    liggghts = require_liggghts_binary()
+    case = Case("crosswise", 7, GLASS, E, 0.0, "full", 100.0)
+    dt = 0.1 * predicted_step(vv, GLASS, E, 0.0, "full", 7)
+    write_case(case, tmp_path, dt, 300, dump_every=5)
+    subprocess.run([liggghts, "-in", "in.fibers", "-log", "none"], cwd=tmp_path, capture_output=True, check=True)
+    frames = figures.read_dump(tmp_path / "dump.fibers")
+    assert len(frames) > 10 and len(frames[0][1]) == 14
+    impact = figures.impact_frame(frames)
+    assert 0 < impact < len(frames) - 1
+    fig = figures.fibers(frames, dt, "crosswise")
+    figures.save(fig, tmp_path / "f.png", tmp_path / "f.pdf")
+    assert (tmp_path / "f.png").stat().st_size > 1000
