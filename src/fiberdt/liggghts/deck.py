@@ -64,12 +64,6 @@ class Case:
             return 0
         return math.ceil(self.gap * self.material.radius / (self.velocity * dt))
 
-    def initial_kinetic_energy(self) -> float:
-        m = self.material.mass
-        if self.geometry == "chain":
-            return 0.5 * m * float(np.sum(self.chain_velocities() ** 2))
-        return 0.5 * m * 2 * self.spheres * (self.velocity / 2) ** 2
-
     def chain_velocities(self) -> np.ndarray:
         """Axial velocities of the chain: random, zero mean (no rigid motion),
         RMS equal to ``velocity``; every mode is excited."""

@@ -6,7 +6,6 @@ so this is only ever loaded inside a worker process (:mod:`.worker`)."""
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import shutil
 
 LIBRARY_NAMES = ("libliggghts.so.3", "libliggghts.so")
@@ -40,8 +39,6 @@ def load_library() -> ctypes.CDLL:
     lib.lammps_command.restype = ctypes.c_char_p
     lib.lammps_extract_compute.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int]
     lib.lammps_extract_compute.restype = ctypes.c_void_p
-    lib.lammps_get_natoms.argtypes = [ctypes.c_void_p]
-    lib.lammps_get_natoms.restype = ctypes.c_int
     lib.lammps_close.argtypes = [ctypes.c_void_p]
     lib.lammps_close.restype = None
     return lib
@@ -65,9 +62,6 @@ class Liggghts:
         if not pointer:
             raise RuntimeError(f"LIGGGHTS has no global scalar compute {compute_id!r}")
         return ctypes.cast(pointer, ctypes.POINTER(ctypes.c_double))[0]
-
-    def natoms(self) -> int:
-        return self._lib.lammps_get_natoms(self._handle)
 
     def close(self) -> None:
         if self._handle:

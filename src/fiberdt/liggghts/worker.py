@@ -25,7 +25,7 @@ import signal
 import subprocess
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 
 from .library import INSTALL_HINT, LiggghtsNotFound, require_liggghts_binary
@@ -223,10 +223,6 @@ def run_request(case, dt: float, steps: int, *, chunk: int, ke_tolerance: float)
         "chunk": chunk,
         "ke_tolerance": ke_tolerance,
     }
-
-
-def result_dict(result: RunResult) -> dict:
-    return asdict(result)
 
 
 if __name__ == "__main__":
