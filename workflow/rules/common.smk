@@ -179,15 +179,20 @@ def all_outputs():
     return outputs
 
 
+def notebook_eigen_does(wildcards):
+    """The eigen DOE of each scheme a notebook compares, by scheme."""
+    schemes = EIGEN["schemes"] if EIGEN["enabled"] else []
+    return {
+        s: f"results/eigen/{wildcards.damping_mass}/{s}_n{wildcards.n}.csv"
+        for s in schemes
+    }
+
+
 def notebook_parameters(wildcards):
     """Notebook parameters as a YAML mapping for papermill's -y."""
-    n = int(wildcards.n)
     values = {
         "alpha_tables": alpha_table_files(),
-        "eigen_does": {
-            s: f"results/eigen/{wildcards.damping_mass}/{s}_n{n}.csv"
-            for s in (EIGEN["schemes"] if EIGEN["enabled"] else [])
-        },
+        "eigen_does": notebook_eigen_does(wildcards),
         "liggghts_doe": "results/liggghts/doe.csv" if LIGGGHTS["enabled"] else "",
         "published": config["published_values"],
     }

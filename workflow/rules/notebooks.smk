@@ -6,10 +6,7 @@ rule notebook:
         **liggghts_inputs(liggghts="results/liggghts/doe.csv"),
         template="notebooks/compare_methods.ipynb",
         alpha=alpha_table_files(),
-        eigen=lambda wc: [
-            f"results/eigen/{wc.damping_mass}/{s}_n{wc.n}.csv"
-            for s in (EIGEN["schemes"] if EIGEN["enabled"] else [])
-        ],
+        eigen=lambda wc: list(notebook_eigen_does(wc).values()),
         published=config["published_values"],
         code=library("comparison", "figures", "regression"),
     output:
