@@ -157,6 +157,52 @@ def test_the_infinite_fiber_bounds_every_finite_one_for_vv(maps, n, beta, model)
     assert infinite <= finite * (1 + 1e-9)
 
 
+@pytest.mark.parametrize("model", ["guo", "composite"])
+@pytest.mark.parametrize("beta", [0.1, 1.0, 10.0])
+def test_the_infinite_fiber_bounds_very_long_ones_for_vv(maps, beta, model):
+    """Damped long fibers bind on their longest bending waves (q ~ pi/N):
+    the bound must reach q -> 0, not stop at a grid's smallest wavenumber."""
+    infinite = infinite_fiber_steps(maps["vv"], fiber(beta, None), model).dt_crit
+    for n in (1000, 10000):
+        assert infinite <= critical_steps(maps["vv"], fiber(beta, n), model).dt_crit * (1 + 1e-12)
+
+
+def _euler_step_of_plane_wave(terms, q, digits=60):
+    """Explicit Euler's step for one bending plane wave, in ``digits``-digit
+    arithmetic (the oracle where double precision loses the acoustic
+    branch): ``min -2 Re(s) / |s|^2`` over ``det(s^2 + s C~ + K~) = 0``."""
+    import mpmath as mp
+
+    with mp.workdps(digits):
+        q = mp.mpf(q)
+        sine, cosine = mp.sin(q / 2), mp.cos(q / 2)
+        mass, inertia, lever = (mp.mpf(v) for v in (terms.mass, terms.inertia, terms.lever))
+        shear = mp.matrix([2 * sine / mp.sqrt(mass), -2 * lever * cosine / mp.sqrt(inertia)])
+        bend = mp.matrix([0, 2 * sine / mp.sqrt(inertia)])
+        (k_s, c_s), (k_b, c_b) = ((mp.mpf(v) for v in pair) for pair in (terms.shear, terms.bending))
+        k = k_s * shear * shear.T + k_b * bend * bend.T
+        c = c_s * shear * shear.T + c_b * bend * bend.T
+        system = mp.zeros(4)
+        for i in range(2):
+            system[i, i + 2] = 1
+            for j in range(2):
+                system[2 + i, j], system[2 + i, 2 + j] = -k[i, j], -c[i, j]
+        roots = mp.eig(system, left=False, right=False)
+        return float(min(max(-2 * mp.re(s), 0) / abs(s) ** 2 for s in roots))
+
+
+@pytest.mark.parametrize("damping_mass", ["full", "effective"])
+@pytest.mark.parametrize("beta", [0.1, 1.0, 10.0])
+def test_the_long_wave_limit_is_the_high_precision_one_for_euler(maps, beta, damping_mass):
+    from fiberdt.fiber3d import infinite_bending_step
+
+    terms = BondTerms.of(fiber(beta, None, damping_mass), "guo")
+    step, _ = infinite_bending_step(maps["euler"], terms)
+    waves = [_euler_step_of_plane_wave(terms, q) for q in (1e-7, 1e-4, 1e-2, 0.3, 3.0)]
+    assert step <= min(waves) * (1 + 1e-9)
+    assert step == pytest.approx(min(waves), rel=1e-6)
+
+
 @pytest.mark.parametrize("scheme", ["vv", "euler"])
 def test_long_fibers_approach_the_infinite_fiber(maps, scheme):
     infinite = infinite_fiber_steps(maps[scheme], fiber(2.0, None)).dt_crit

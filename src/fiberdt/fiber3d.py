@@ -508,8 +508,8 @@ def _real_form(matrix: np.ndarray) -> np.ndarray:
     return np.concatenate([top, bottom], axis=-2)
 
 
-def _bending_steps_at(maps: AmplificationMaps, terms: BondTerms, qs: np.ndarray) -> np.ndarray:
-    stiffness, damping = (_real_form(m) for m in bending_symbol(terms, qs))
+def _steps_of(maps: AmplificationMaps, stiffness: np.ndarray, damping: np.ndarray) -> np.ndarray:
+    """Critical steps (s) of a stack of small mass-scaled problems ``K~``, ``C~``."""
     kind = structured_scheme(maps)
     if kind == "vv":
         return np.atleast_1d(vv_critical_step(stiffness, damping))
@@ -518,13 +518,47 @@ def _bending_steps_at(maps: AmplificationMaps, terms: BondTerms, qs: np.ndarray)
     return np.array([DenseSolver(maps, -k, -c).critical_time_step() for k, c in zip(stiffness, damping, strict=True)])
 
 
+def _bending_steps_at(maps: AmplificationMaps, terms: BondTerms, qs: np.ndarray) -> np.ndarray:
+    return _steps_of(maps, *(_real_form(m) for m in bending_symbol(terms, qs)))
+
+
+def long_wave_modes(terms: BondTerms) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Mass-scaled ``(stiffness, damping)`` of the two bending branches as
+    ``q -> 0``, where the symbol loses them to round-off (the acoustic
+    branch's terms vanish like ``q^4`` beside the optical branch's).
+
+    The optical branch tends to the pure shear mode at ``q = 0``: the
+    spheres turn together against the shear springs, ``K~ = 4 l^2 k_s / J``.
+    The acoustic branch tends to pure bending, its shear strain vanishing
+    faster than its curvature: its frequency tends to zero and its
+    damping-to-stiffness ratio to the bending term's ``c_b / k_b``. It is
+    returned as a scalar mode of that ratio, slow (``K~`` at most 1e-8 of the
+    optical branch's) and deeply underdamped (``C~^2 <= 1e-4 K~``), as long
+    waves are. Under explicit Euler its step ``C~/K~`` is the limit; under
+    velocity Verlet it is far above every other mode's.
+    """
+    scale = 4.0 * terms.lever**2 / terms.inertia
+    optical = (scale * terms.shear[0], scale * terms.shear[1])
+    k_b, c_b = terms.bending
+    ratio = c_b / k_b
+    stiffness = 1e-8 * (optical[0] or k_b / terms.inertia)
+    if ratio * math.sqrt(stiffness) > 1e-2:  # C~^2 = ratio^2 K~^2 <= 1e-4 K~
+        stiffness = (1e-2 / ratio) ** 2
+    acoustic = (stiffness, stiffness * ratio)
+    return optical, acoustic
+
+
 def infinite_bending_step(maps: AmplificationMaps, terms: BondTerms, grid: int = 257, refinements: int = 3) -> tuple[float, float]:
-    """The smallest critical step (s) over the wavenumbers ``q`` in (0, pi]
+    """The smallest critical step (s) over the wavenumbers ``q`` in [0, pi]
     of a bending plane of an infinite fiber, and the ``q`` where it is: a
-    grid, refined ``refinements`` times around its smallest value."""
+    grid, refined ``refinements`` times around its smallest value, and the
+    long-wave limits (:func:`long_wave_modes`), where the step of a
+    damped fiber is often smallest."""
     low, high = math.pi / grid, math.pi
-    smallest = low  # below it the near-rigid waves are round-off
-    best_step, best_q = math.inf, high
+    smallest = low  # below it the symbol's acoustic branch is round-off; the limits stand in
+    modes = np.array(long_wave_modes(terms))
+    limits = _steps_of(maps, modes[:, 0, None, None], modes[:, 1, None, None])
+    best_step, best_q = float(np.min(limits)), 0.0
     for _ in range(refinements + 1):
         qs = np.linspace(low, high, grid)
         steps = _bending_steps_at(maps, terms, qs)
