@@ -237,3 +237,65 @@ def test_closure_excess_and_euler_ratio_are_the_derived_roots(maps):
 
 def test_maps_fixture_is_the_derivation():
     assert derived_maps("vv").scheme == "vv"
+
+
+def test_coinciding_detector_series_stay_visible():
+    """Bisections on the same bracket land on the same fraction: four series
+    with identical values must all remain visible."""
+    rows = []
+    for case in ("chain", "crosswise collision"):
+        for beta in (2.0, 50.0):
+            for steps in (1000, 8000):
+                for tol in (1e-9, 1e-6):
+                    rows.append({"case": case, "beta": beta, "steps": steps, "ke_tolerance": tol, "rel_error": 1e-3 / steps})
+    fig = figures.detector(pd.DataFrame(rows), 2e-3, 8000, 1e-6)
+    assert len(figures.legend_handles(fig)) == 4
+    assert figures.hidden_legend_entries(fig) == []
+    plt.close(fig)
+
+
+def test_coinciding_liggghts_geometries_stay_visible():
+    rows = [
+        {"geometry": g, "velocity": v, "beta": b, "dt_crit": 1e-8 / (1 + b)}
+        for g in ("head_on", "crosswise", "oblique")
+        for v in (1.0, 100.0)
+        for b in (1.0, 2.0, 3.0)
+    ]
+    fig, ax = plt.subplots()
+    figures._liggghts_points(ax, pd.DataFrame(rows), "beta")
+    ax.set_yscale("log")
+    assert figures.hidden_legend_entries(fig) == []
+    plt.close(fig)
+
+
+def test_particle_counts_and_agreement_phrases():
+    from fiberdt.paper import _validation_agreement, particle_count_label
+
+    assert particle_count_label(0) == "infinite" and particle_count_label(0, math=True) == "\\infty"
+    assert particle_count_label(11.0) == "11"
+    same = pd.DataFrame({"rel_error": [-6.2e-4, 6.2e-4]})
+    assert _validation_agreement(same, same) == "within 0.062\\,\\% at every $\\beta$"
+    wider = pd.DataFrame({"rel_error": [-6.2e-4, 0.05]})
+    assert _validation_agreement(same, wider) == "within 0.062\\,\\% at $\\beta > 0$ and 5\\,\\% overall"
+
+
+def test_the_safety_band_is_visible_around_one():
+    """The agreement band gets its own axis around 1: it spans at least a
+    tenth of that panel, whatever the largest ratio."""
+    curves = ratio_curves({"vv": eigen_doe("vv", 4.0), "vv_paper": eigen_doe("vv_paper", 2.8), "euler": eigen_doe("euler", 4.0)})
+    fig = figures.safety_ratios(safety(curves, tolerance=0.01), 0.01)
+    zoom = fig.axes[1]
+    low, high = zoom.get_ylim()
+    assert 2 * 1.0 / (high - low) >= 0.1
+    assert figures.hidden_legend_entries(fig) == []
+    labels = {line.get_label() for line in figures.legend_handles(fig)}
+    assert {"Euler", "VV closure"} <= labels
+    plt.close(fig)
+
+
+def test_method_ratios_draw_the_tables_alpha():
+    curves = ratio_curves({"vv": eigen_doe("vv", 4.0)})
+    fig = figures.method_ratios(curves, alpha_table([("eigen", "vv", 10, 4.0)]), 10)
+    line = next(ln for ln in fig.axes[0].lines if len(ln.get_xdata()) == 300)
+    np.testing.assert_allclose(line.get_ydata(), 4.0 * np.asarray(line.get_xdata()), rtol=1e-12)
+    plt.close(fig)

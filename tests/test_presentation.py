@@ -50,6 +50,18 @@ def test_smoke_builds_every_figure(smoke_run):
 
 
 @pytest.mark.liggghts
+def test_no_figure_hides_a_legend_entry(smoke_run):
+    """Every figure rule checks its drawn artists (``hidden_legend_entries``)
+    and logs each legend entry whose markers all lie under a later series."""
+    logs = sorted((smoke_run / "results" / "logs" / "figures").glob("*.log"))
+    assert 2 * len(logs) == len(figure_paths(smoke_run, ["full", "effective"]))
+    for log in logs:
+        text = log.read_text()
+        assert "legend entries checked" in text, log
+        assert "hidden legend entry" not in text, (log, text)
+
+
+@pytest.mark.liggghts
 def test_notebooks_execute_and_show_the_alpha_table(smoke_run):
     for n in (5, 20):
         for dm in ("full", "effective"):

@@ -28,6 +28,9 @@ from .schemes import SCHEMES
 
 #: One colour, label and marker per method, kept across figures. Sizes
 #: differ where series can coincide (damped Euler and exact VV do).
+#: Marker shapes of series that may coincide, in drawing order.
+SERIES_MARKERS = ("o", "s", "D", "^", "v", "P")
+
 STYLE = {
     "euler": {"color": "#0072B2", "label": SCHEMES["euler"].label, "marker": "o", "size": 7.0, "fill": "none"},
     "vv_paper": {"color": "#E69F00", "label": SCHEMES["vv_paper"].label, "marker": "s", "size": 4.0, "fill": "full"},
@@ -83,7 +86,7 @@ def save(fig: plt.Figure, png: str | Path, pdf: str | Path) -> None:
     """PNG and PDF, atomically, without creation dates (byte-stable)."""
     os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
     with atomic_path(png) as tmp:
-        fig.savefig(tmp, format="png", metadata={"Software": None})
+        fig.savefig(tmp, format="png", dpi=RC["savefig.dpi"], metadata={"Software": None})
     with atomic_path(pdf) as tmp:
         fig.savefig(tmp, format="pdf", metadata={"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
     plt.close(fig)
@@ -117,6 +120,11 @@ def _rc(function):
     return wrapper
 
 
+def _points(line) -> np.ndarray:
+    """A line's data as an (n, 2) float array (pandas columns may come as objects)."""
+    return np.column_stack([np.asarray(line.get_xdata(), dtype=float), np.asarray(line.get_ydata(), dtype=float)])
+
+
 def hidden_legend_entries(fig: plt.Figure, tolerance: float = 0.5) -> list[str]:
     """Labels of marker series none of whose markers can be seen: each lies
     under a marker drawn later at the same place (within ``tolerance``
@@ -129,7 +137,7 @@ def hidden_legend_entries(fig: plt.Figure, tolerance: float = 0.5) -> list[str]:
             label = line.get_label()
             if label.startswith("_") or not len(line.get_xdata()):
                 continue
-            mine = ax.transData.transform(np.column_stack([line.get_xdata(), line.get_ydata()]))
+            mine = ax.transData.transform(_points(line))
             mine = mine[np.all(np.isfinite(mine), axis=1)]
             if not len(mine):
                 continue
@@ -141,7 +149,7 @@ def hidden_legend_entries(fig: plt.Figure, tolerance: float = 0.5) -> list[str]:
                 filled = later.get_fillstyle() == "full" and later.get_markerfacecolor() not in ("none", "None")
                 if not filled or later.get_markersize() < line.get_markersize():
                     continue
-                theirs = ax.transData.transform(np.column_stack([later.get_xdata(), later.get_ydata()]))
+                theirs = ax.transData.transform(_points(later))
                 distance = np.min(np.linalg.norm(mine[:, None] - theirs[None], axis=2), axis=1)
                 covered |= distance <= tolerance * scale * later.get_markersize() / 2
             if covered.all():
@@ -199,14 +207,18 @@ def _references(ax, references: pd.DataFrame | pd.Series | None, x: str | None, 
 
 def _liggghts_points(ax, liggghts: pd.DataFrame, x: str, scale: float = 1.0) -> None:
     """LIGGGHTS critical steps against ``x``: one marker shape per geometry,
-    the lowest velocity open and large, higher ones filled and smaller."""
+    the lowest velocity open and large, higher ones filled and smaller; the
+    geometries, whose steps often coincide, each smaller than the one drawn
+    before it, so no series hides under a later one."""
     velocities = sorted(liggghts.velocity.unique())
-    for geometry in [g for g in GEOMETRY_STYLE if g in set(liggghts.geometry)]:
+    geometries = [g for g in GEOMETRY_STYLE if g in set(liggghts.geometry)]
+    for g, geometry in enumerate(geometries):
         style = GEOMETRY_STYLE[geometry]
+        shrink = 0.8**g
         for k, velocity in enumerate(velocities):
             data = liggghts[(liggghts.geometry == geometry) & (liggghts.velocity == velocity)].sort_values(x)
             data = data[data.dt_crit > 0]
-            size = VELOCITY_SIZES[min(k, len(VELOCITY_SIZES) - 1)]
+            size = shrink * VELOCITY_SIZES[min(k, len(VELOCITY_SIZES) - 1)]
             _marker(
                 ax,
                 data[x] * scale,
@@ -313,25 +325,34 @@ def dt_vs_youngs_modulus(
     beta: float,
     hertz_velocity: float,
 ) -> plt.Figure:
-    """Critical step against E at one beta: eigen schemes and LIGGGHTS (by
-    geometry and velocity), with the reference steps."""
-    fig, (ax,) = _figure(3.8)
+    """Critical step against E at one beta. Left: the eigen schemes on the
+    axial chain; right (when there is a LIGGGHTS DOE): LIGGGHTS by geometry
+    and velocity, on its own panel because its fiber has its own N. Both:
+    the reference steps."""
+    panels = 2 if liggghts is not None and len(liggghts) else 1
+    fig, axes = _figure(3.9, ncols=panels, width=panels * COLUMN_WIDTH, sharey=True)
     references = None
     for (scheme, n), frame in sorted(eigen.items(), key=lambda item: list(STYLE).index(item[0][0])):
         data = frame[frame.beta == _nearest(frame.beta, beta)].sort_values("youngs_modulus")
         style = STYLE[scheme]
         positive = data[data.dt_crit > 0]
-        _marker(ax, positive.youngs_modulus / 1e9, positive.dt_crit, style, f"{style['label']}, chain N={n}")
+        _marker(axes[0], positive.youngs_modulus / 1e9, positive.dt_crit, style, f"{style['label']}, chain N={n}")
         references = data
-    if liggghts is not None and len(liggghts):
-        _liggghts_points(ax, liggghts[liggghts.beta == _nearest(liggghts.beta, beta)], "youngs_modulus", scale=1e-9)
-    _references(ax, references, "youngs_modulus", hertz_velocity)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("bond Young's modulus E (GPa)")
-    ax.set_ylabel(r"critical time step $\Delta t_c$ (s)")
-    ax.set_title(rf"$\beta$ = {beta:.4g}; every method scales as $E^{{-1/2}}$")
-    _legend_below(fig, ax)
+    axes[0].set_title("eigen methods, axial chain", fontsize=7)
+    if panels == 2:
+        data = liggghts[liggghts.beta == _nearest(liggghts.beta, beta)]
+        _liggghts_points(axes[1], data, "youngs_modulus", scale=1e-9)
+        axes[1].set_title("LIGGGHTS bisection", fontsize=7)
+        if references is None:
+            references = data.sort_values("youngs_modulus").drop_duplicates("youngs_modulus")
+    for ax in axes:
+        _references(ax, references, "youngs_modulus", hertz_velocity)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("bond Young's modulus E (GPa)")
+    axes[0].set_ylabel(r"critical time step $\Delta t_c$ (s)")
+    fig.suptitle(rf"$\beta$ = {beta:.4g}; every method scales as $E^{{-1/2}}$", fontsize=8)
+    _legend_below(fig, axes, ncol=2 if panels == 1 else 3)
     return fig
 
 
@@ -427,7 +448,9 @@ def residuals(fits: Mapping[tuple[str, str, str, int], pd.DataFrame]) -> plt.Fig
     (method, system, scheme, n) to a residual table."""
     fig, axes = _figure(2.9, ncols=2, width=2 * COLUMN_WIDTH, sharey=True)
     for ax, fit in zip(axes, FITS, strict=True):
-        for (method, system, scheme, n), table in sorted(fits.items(), key=lambda kv: (kv[0][0] != "eigen", kv[0])):
+        # eigen schemes in STYLE's order, large open markers first (their residuals nearly coincide)
+        order = lambda kv: (kv[0][0] != "eigen", list(STYLE).index(kv[0][2]) if kv[0][0] == "eigen" else 0, kv[0])  # noqa: E731
+        for (method, system, scheme, n), table in sorted(fits.items(), key=order):
             if method == "liggghts":
                 style = {**GEOMETRY_STYLE[system], "size": 3.5, "fill": "full"}
                 label = f"LIGGGHTS {GEOMETRY_STYLE[system]['label']}, N={n}"
@@ -567,14 +590,22 @@ def detector(table: pd.DataFrame, tolerance: float, default_steps: int, default_
     run length (at the default KE tolerance) and against the KE tolerance
     (at the default run length), per case and beta."""
     fig, axes = _figure(2.8, ncols=2, width=2 * COLUMN_WIDTH, sharey=True)
-    cases = sorted(table.case.unique())
-    markers = dict(zip(cases, ("o", "s", "^", "D"), strict=False))
-    for (case, beta), rows in table.groupby(["case", "beta"]):
-        label = f"{case}, $\\beta$ = {beta:g}"
+    # Bisections on the same relative bracket often land on the same
+    # fraction: series coincide. Each gets its own shape, the earlier ones
+    # open and larger, so a series under another still shows.
+    series = list(table.groupby(["case", "beta"]))
+    for k, ((case, beta), rows) in enumerate(series):
+        last = k == len(series) - 1
+        style = {
+            "marker": SERIES_MARKERS[k % len(SERIES_MARKERS)],
+            "markersize": 3.5 + 2.0 * (len(series) - 1 - k),
+            "fillstyle": "full" if last else "none",
+            "linewidth": 0.8,
+        }
         by_steps = rows[rows.ke_tolerance == default_ke_tolerance].sort_values("steps")
-        axes[0].plot(by_steps.steps, 100 * by_steps.rel_error, marker=markers[case], linewidth=0.8, label=label)
+        (line,) = axes[0].plot(by_steps.steps, 100 * by_steps.rel_error, label=f"{case}, $\\beta$ = {beta:g}", **style)
         by_tolerance = rows[rows.steps == default_steps].sort_values("ke_tolerance")
-        axes[1].plot(by_tolerance.ke_tolerance, 100 * by_tolerance.rel_error, marker=markers[case], linewidth=0.8)
+        axes[1].plot(by_tolerance.ke_tolerance, 100 * by_tolerance.rel_error, color=line.get_color(), **style)
     for ax in axes:
         ax.axhspan(-100 * tolerance, 100 * tolerance, color="0.88", zorder=0)
         ax.axhline(0.0, color="0.3", linewidth=0.8)
@@ -680,6 +711,76 @@ def fibers(frames: list[tuple[int, pd.DataFrame]], meta: Mapping) -> plt.Figure:
     for mol, color in colors.items():
         axes[0].plot([], [], "o", color=color, label=f"fiber {'A' if mol == 1 else 'B'}")
     axes[0].legend(loc="upper right", fontsize=6)
+    return fig
+
+
+def _method_marker(method: str) -> dict:
+    style = STYLE[method]
+    return {"marker": style["marker"], "color": style["color"], "markersize": style["size"], "fillstyle": style["fill"]}
+
+
+@_rc
+def method_ratios(curves: pd.DataFrame, alpha_table: pd.DataFrame | None, n_particles: int) -> plt.Figure:
+    """The notebook's comparison of methods at one N: ``dt_Guo/dt_c - 1``
+    (the linearised fit's form, slope alpha) and ``dt_c/dt_Guo`` (log) per
+    method of ``curves`` (:func:`fiberdt.comparison.ratio_curves`), with the
+    linearised fit of each eigen scheme at ``n_particles`` as a line."""
+    fig, axes = _figure(2.9, ncols=2, width=2 * COLUMN_WIDTH)
+    for method in [m for m in STYLE if m in set(curves.method)]:
+        rows = curves[curves.method == method]
+        positive = rows[rows.dt_ratio > 0]
+        marker = _method_marker(method) | {"linestyle": "none", "label": STYLE[method]["label"]}
+        axes[0].plot(positive.beta, 1 / positive.dt_ratio - 1, **marker)
+        axes[1].plot(positive.beta, positive.dt_ratio, **marker)
+        value = _alpha(alpha_table, "eigen", method, n_particles)
+        if value is not None:
+            beta = np.linspace(0, rows.beta.max(), 300)
+            axes[0].plot(beta, value * beta, color=STYLE[method]["color"], linewidth=0.8)
+            axes[1].plot(beta, model_ratio(value, beta), color=STYLE[method]["color"], linewidth=0.8)
+    axes[1].set_yscale("log")
+    for ax in axes:
+        ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
+    axes[0].set_ylabel(r"$\Delta t_{Guo} / \Delta t_c - 1$ (-)")
+    axes[1].set_ylabel(r"$\Delta t_c / \Delta t_{Guo}$ (-)")
+    axes[0].set_title(r"linearised: the slope is $\alpha$")
+    axes[1].set_title("the model, log scale")
+    _legend_below(fig, axes, ncol=3)
+    return fig
+
+
+@_rc
+def safety_ratios(verdicts: pd.DataFrame, tolerance: float) -> plt.Figure:
+    """Each method's step over the reference step against beta
+    (:func:`fiberdt.comparison.safety`). Left: every ratio (undamped
+    Euler's zero step included). Right: the same around 1, in per cent,
+    where the band of agreement (``tolerance``) can be seen; ratios beyond
+    the panel are marked at its edge."""
+    fig, axes = _figure(2.9, ncols=2, width=2 * COLUMN_WIDTH)
+    zoom = 5.0 * 100 * tolerance
+    for method in [m for m in STYLE if m in set(verdicts.method)]:
+        rows = verdicts[verdicts.method == method].sort_values("beta")
+        marker = _method_marker(method)
+        axes[0].plot(rows.beta, rows.ratio, linewidth=0.8, label=STYLE[method]["label"], **marker)
+        percent = 100 * (rows.ratio - 1)
+        inside = percent.abs() <= zoom
+        axes[1].plot(rows.beta[inside], percent[inside], linewidth=0.8, **marker)
+        outside = rows[~inside]
+        edge = np.where(percent[~inside] > 0, zoom, -zoom)
+        for beta, y in zip(outside.beta, edge, strict=True):
+            axes[1].plot([beta], [y], marker="^" if y > 0 else "v", color=STYLE[method]["color"], markersize=3, linestyle="none")
+    axes[0].set_ylim(bottom=0.0)
+    axes[0].axhline(1.0, color="0.3", linewidth=0.8)
+    axes[1].axhspan(-100 * tolerance, 100 * tolerance, color="0.85", label=f"agrees (within {tolerance:.0%})", zorder=0)
+    axes[1].axhline(0.0, color="0.3", linewidth=0.8)
+    axes[1].set_ylim(-zoom * 1.1, zoom * 1.1)
+    reference = STYLE[verdicts.reference.iloc[0]]["label"] if len(verdicts) else "reference"
+    axes[0].set_ylabel(f"step / {reference} step (-)")
+    axes[1].set_ylabel("the same ratio $-$ 1 (%)")
+    axes[0].set_title("every ratio; 0: no stable step", fontsize=7)
+    axes[1].set_title(f"around 1; triangles: beyond $\\pm${zoom:g} %", fontsize=7)
+    for ax in axes:
+        ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
+    _legend_below(fig, axes, ncol=3)
     return fig
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -52,6 +52,25 @@ def value_range(values, fmt: str, dash: str = "--") -> str:
         return NOT_COMPUTED
     low, high = fmt.format(min(values)), fmt.format(max(values))
     return low if low == high else f"{low}{dash}{high}"
+
+
+def particle_count_label(n, math: bool = False) -> str:
+    """How a table or sentence names a particle count: ``0`` is the
+    infinite fiber (``\\infty`` in math mode)."""
+    if int(n) == 0:
+        return "\\infty" if math else "infinite"
+    return str(int(n))
+
+
+def _validation_agreement(damped: pd.DataFrame, validation: pd.DataFrame) -> str:
+    """``within X % at beta > 0 and Y % overall``, or one figure when both print alike."""
+    overall = f"{validation.rel_error.abs().max() * 100:.2g}"
+    if not len(damped):
+        return f"within {overall}\\,\\%"
+    damped_error = f"{damped.rel_error.abs().max() * 100:.2g}"
+    if damped_error == overall:
+        return f"within {overall}\\,\\% at every $\\beta$"
+    return f"within {damped_error}\\,\\% at $\\beta > 0$ and {overall}\\,\\% overall"
 
 
 def _list(values, fmt="{:g}") -> str:
@@ -115,7 +134,8 @@ def _alpha_macros(data: PaperData, dm: str) -> list[str]:
             lines.append(_macro(f"Alpha{short}{macro}", _fmt(row.alpha if row is not None else None, "{:.4f}")))
             lines.append(_macro(f"AdjR{short}{macro}", _fmt(row.adj_r2 if row is not None else None, "{:.5f}")))
             lines.append(_macro(f"AdjRCentered{short}{macro}", _fmt(row.adj_r2_centered if row is not None else None, "{:.4f}")))
-            unsafe = 100 * row.worst_unsafe_residual if row is not None else None
+            # by how much the fitted step exceeds the exact one at worst (0 when it never does)
+            unsafe = max(0.0, -100 * row.worst_unsafe_residual) if row is not None else None
             lines.append(_macro(f"Unsafe{short}{macro}", _fmt(unsafe, "{:.2f}")))
         row = alpha_row(data.alpha, "eigen", scheme, smallest, "linearized", dm) if eigen_on else None
         lines.append(_macro(f"AlphaSmallN{macro}", _fmt(row.alpha if row is not None else None, "{:.4f}")))
@@ -260,22 +280,22 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
     if _present(validation):
         damped = validation[validation.beta > 0]
         lines += [
-            _macro("ValidationMaxError", f"{damped.rel_error.abs().max() * 100:.2g}" if len(damped) else NOT_COMPUTED),
-            _macro("ValidationMaxErrorAll", f"{validation.rel_error.abs().max() * 100:.2g}"),
+            _macro("ValidationAgreement", _validation_agreement(damped, validation)),
             _macro("ValidationBetas", _list(sorted(validation.beta.unique()))),
             _macro("ValidationFamilies", _list(list(dict.fromkeys(validation.perturbation)), "{}")),
         ]
     else:
-        lines += [_macro(m, NOT_COMPUTED) for m in ("ValidationMaxError", "ValidationMaxErrorAll", "ValidationBetas", "ValidationFamilies")]
+        lines += [_macro(m, NOT_COMPUTED) for m in ("ValidationAgreement", "ValidationBetas", "ValidationFamilies")]
     detector = data.detector
     if _present(detector):
         tolerance = lig["bisection"]["tolerance"]
         at_default = detector[(detector.steps == lig["steps"]) & (detector.ke_tolerance == lig["ke_tolerance"])]
         by_steps = detector[detector.ke_tolerance == lig["ke_tolerance"]].groupby("steps").rel_error.apply(lambda e: e.abs().max())
         enough = by_steps[by_steps <= tolerance]
+        longest = detector[(detector.ke_tolerance == lig["ke_tolerance"]) & (detector.steps == by_steps.index[-1])]
         lines += [
-            _macro("DetectorBiasDefault", value_range(100 * at_default.rel_error, "{:+.2f}")),
-            _macro("DetectorBiasLongest", f"{100 * by_steps.iloc[-1]:.2f}"),
+            _macro("DetectorBiasDefault", value_range(100 * at_default.rel_error, "{:+.2f}", dash=" to ")),
+            _macro("DetectorBiasLongest", value_range(100 * longest.rel_error, "{:+.2f}", dash=" to ")),
             _macro("DetectorStepsLongest", int(by_steps.index[-1])),
             _macro("DetectorStepsEnough", int(enough.index.min()) if len(enough) else NOT_COMPUTED),
         ]
@@ -324,7 +344,7 @@ def _published_macros(data: PaperData) -> list[str]:
             worst = rows.loc[rows.fork_over_exact.idxmax()]
             lines += [
                 _macro(f"ForkWorst{name}", f"{worst.fork_over_exact:.3f}"),
-                _macro(f"ForkWorstN{name}", "infinite" if worst.n_particles == 0 else int(worst.n_particles)),
+                _macro(f"ForkWorstN{name}", particle_count_label(worst.n_particles, math=True)),
                 _macro(f"ForkWorstBeta{name}", f"{worst.beta:.4g}"),
                 _macro(f"ForkUnsafeShare{name}", f"{100 * (~rows.safe).mean():.0f}"),
                 _macro(f"ForkBest{name}", f"{rows.fork_over_exact.min():.3f}"),
@@ -434,16 +454,26 @@ ALPHA_PAPER_COLUMNS = [
 ]
 
 
-def alpha_table(alpha: pd.DataFrame, method: str, damping_mass: str, reference_step: str = "dt_guo") -> str:
-    """One method's alpha table for the paper: one convention and reference step."""
+def alpha_table(
+    alpha: pd.DataFrame, method: str, damping_mass: str, reference_step: str = "dt_guo", particles: Iterable[int] | None = None
+) -> str:
+    """One method's alpha table for the paper: one convention and reference
+    step; with ``particles``, only those particle counts and the infinite
+    fiber (a long N sweep belongs in a figure, not on a page)."""
     rows = alpha[(alpha.method == method) & (alpha.damping_mass == damping_mass) & (alpha.reference_step == reference_step)]
-    frame = rows[ALPHA_PAPER_COLUMNS].rename(
-        columns={
-            "n_particles": "N",
-            "adj_r2": "adj. R2 (unc.)",
-            "adj_r2_centered": "adj. R2 (cent.)",
-            "worst_unsafe_residual": "worst unsafe",
-        }
+    if particles is not None:
+        rows = rows[rows.n_particles.isin([*particles, 0])]
+    frame = (
+        rows[ALPHA_PAPER_COLUMNS]
+        .assign(n_particles=rows.n_particles.map(particle_count_label))
+        .rename(
+            columns={
+                "n_particles": "N",
+                "adj_r2": "adj. R2 (unc.)",
+                "adj_r2_centered": "adj. R2 (cent.)",
+                "worst_unsafe_residual": "worst unsafe",
+            }
+        )
     )
     formats = {"alpha": ALPHA_FORMATS["alpha"], "ci_low": ALPHA_FORMATS["ci_low"], "ci_high": ALPHA_FORMATS["ci_high"]}
     formats |= {"adj. R2 (unc.)": "{:.5f}", "adj. R2 (cent.)": "{:.4f}", "worst unsafe": ALPHA_FORMATS["worst_unsafe_residual"]}
@@ -477,11 +507,14 @@ def validation_table(validation: pd.DataFrame) -> str:
 def fork_table(fork: pd.DataFrame) -> str:
     """``fork.tex``: per convention and N, the range of the fork's step over the exact one at beta > 0."""
     rows = []
-    for (dm, n), group in fork[fork.beta > 0].groupby(["damping_mass", "n_particles"]):
+    damped = fork[fork.beta > 0]
+    # finite fibers by size, then the infinite one (stored as N = 0)
+    order = damped.assign(_last=damped.n_particles == 0).sort_values(["damping_mass", "_last", "n_particles"])
+    for (dm, n), group in order.groupby(["damping_mass", "n_particles"], sort=False):
         rows.append(
             {
                 "damping mass": dm,
-                "N": "infinite" if n == 0 else str(int(n)),
+                "N": particle_count_label(n),
                 "fork / exact, min": group.fork_over_exact.min(),
                 "max": group.fork_over_exact.max(),
                 "unsafe (% of beta)": 100 * (~group.safe).mean(),
@@ -493,4 +526,5 @@ def fork_table(fork: pd.DataFrame) -> str:
 
 def costs_table(costs: pd.DataFrame) -> str:
     """``costs.tex``: the method costs."""
-    return to_latex(costs, {"cpu_per_point_s": "{:.3g}", "cpu_total_s": "{:.3g}", "runs_per_point": "{:.1f}"})
+    names = {"cpu_per_point_s": "CPU per point (s)", "cpu_total_s": "CPU total (s)", "runs_per_point": "runs per point"}
+    return to_latex(costs.rename(columns=names), {"CPU per point (s)": "{:.3g}", "CPU total (s)": "{:.3g}", "runs per point": "{:.1f}"})

@@ -11,7 +11,7 @@ from fiberdt.io import read_table
 from fiberdt.logs import log_to
 from fiberdt.regression import read_alpha_tables
 
-log_to(snakemake.log[0])
+log = log_to(snakemake.log[0])
 inputs = snakemake.input
 params = snakemake.params
 
@@ -78,4 +78,10 @@ DRAW = {
     "fibers": fibers,
 }
 
-figures.save(DRAW[params.figure](), snakemake.output.png, snakemake.output.pdf)
+figure = DRAW[params.figure]()
+# A legend entry whose markers all lie under later ones misleads a reader:
+# say so in the log (the presentation test fails on it), draw anyway.
+for label in figures.hidden_legend_entries(figure):
+    log.warning("hidden legend entry: %s (every marker lies under a later series)", label)
+log.info("%s: legend entries checked", params.figure)
+figures.save(figure, snakemake.output.png, snakemake.output.pdf)

@@ -47,4 +47,5 @@ write_text(output.validation, validation_table(data.validation) if data.validati
 write_text(output.fork, fork_table(data.fork) if data.fork is not None else "% no fork verdict in this study\n")
 write_text(output.costs, costs_table(data.costs) if data.costs is not None else "% no costs in this study\n")
 for method in ("eigen", "fiber3d", "liggghts"):
-    write_text(output[f"alpha_{method}"], alpha_table(alpha, method, dm))
+    particles = config["fiber3d"]["particles"] if method == "fiber3d" else None
+    write_text(output[f"alpha_{method}"], alpha_table(alpha, method, dm, particles=particles))
