@@ -55,8 +55,8 @@ def value_range(values, fmt: str, dash: str = "--") -> str:
 
 
 def particle_count_label(n, math: bool = False) -> str:
-    """How a table or sentence names a particle count: ``0`` is the
-    infinite fiber (``\\infty`` in math mode)."""
+    r"""How a table or sentence names a particle count: ``0`` is the
+    infinite fiber (``\infty`` in math mode)."""
     if int(n) == 0:
         return "\\infty" if math else "infinite"
     return str(int(n))
