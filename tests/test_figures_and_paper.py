@@ -299,3 +299,25 @@ def test_method_ratios_draw_the_tables_alpha():
     line = next(ln for ln in fig.axes[0].lines if len(ln.get_xdata()) == 300)
     np.testing.assert_allclose(line.get_ydata(), 4.0 * np.asarray(line.get_xdata()), rtol=1e-12)
     plt.close(fig)
+
+
+def test_the_nearest_published_value_is_named_with_its_convention():
+    from fiberdt.paper import nearest_to_published
+
+    table = pd.DataFrame(
+        [
+            {"method": "liggghts", "published_alpha": 2.93, "damping_mass": "full", "reference_step": "dt_guo", "alpha_axial": 3.9},
+            {
+                "method": "liggghts",
+                "published_alpha": 2.93,
+                "damping_mass": "effective",
+                "reference_step": "sqrt_me_k",
+                "alpha_axial": 1.95,
+                "alpha_fiber3d_guo": 3.0857,
+            },
+        ]
+    )
+    sentence = nearest_to_published(table, "liggghts")
+    assert "3D fiber with Guo's bond" in sentence and "effective" in sentence and "3.0857" in sentence
+    assert "+5.3" in sentence
+    assert nearest_to_published(table, "eigen") == NOT_COMPUTED

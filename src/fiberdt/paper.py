@@ -306,6 +306,38 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
     return lines
 
 
+RECONCILED_LABELS = {
+    "alpha_axial": "the axial chain",
+    "alpha_fiber3d_guo": "the 3D fiber with Guo's bond",
+    "alpha_fiber3d_composite": "the 3D fiber with the composite bond",
+    "alpha_liggghts_head_on": "LIGGGHTS head-on",
+    "alpha_liggghts_crosswise": "LIGGGHTS crosswise",
+    "alpha_liggghts_oblique": "LIGGGHTS oblique",
+}
+REFERENCE_LABELS = {"dt_guo": "$\\Delta t_{\\mathrm{Guo}}$", "sqrt_me_k": "$\\sqrt{M_e/K}$"}
+
+
+def nearest_to_published(reconciliation: pd.DataFrame, method: str) -> str:
+    """The sentence naming which of this pipeline's alphas, in any
+    convention, lies nearest a published one, and by how much."""
+    rows = reconciliation[reconciliation.method == method] if len(reconciliation) else reconciliation
+    best = None
+    for _, row in rows.iterrows():
+        for column, label in RECONCILED_LABELS.items():
+            if column in row and pd.notna(row[column]):
+                gap = float(row[column]) / float(row.published_alpha) - 1.0
+                if best is None or abs(gap) < abs(best[0]):
+                    best = (gap, label, float(row[column]), row)
+    if best is None:
+        return NOT_COMPUTED
+    gap, label, value, row = best
+    return (
+        f"The nearest of these to the published {float(row.published_alpha):g} is {label} with the "
+        f"{row.damping_mass} damping mass against {REFERENCE_LABELS[row.reference_step]}, {value:.4f} "
+        f"({100 * gap:+.1f}\\,\\%)"
+    )
+
+
 def _published_macros(data: PaperData) -> list[str]:
     lines = []
     table = data.reconciliation if _present(data.reconciliation) else pd.DataFrame()
@@ -331,6 +363,7 @@ def _published_macros(data: PaperData) -> list[str]:
                 column = f"alpha_liggghts_{geometry}"
                 value = float(row[column].iloc[0]) if len(row) and column in row else None
                 lines.append(_macro(f"OursAtPub{macro}{gmacro}", _fmt(value, "{:.4f}")))
+    lines.append(_macro("PubNearestLiggghts", nearest_to_published(table, "liggghts")))
     fork = data.fork
     if _present(fork):
         pub = data.published[data.published.method == "liggghts"]
