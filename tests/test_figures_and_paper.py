@@ -321,3 +321,18 @@ def test_the_nearest_published_value_is_named_with_its_convention():
     assert "3D fiber with Guo's bond" in sentence and "effective" in sentence and "3.0857" in sentence
     assert "+5.3" in sentence
     assert nearest_to_published(table, "eigen") == NOT_COMPUTED
+
+
+def test_the_3d_alpha_table_prints_each_fit_once():
+    from fiberdt.paper import alpha_table as paper_alpha_table
+
+    rows = []
+    for n, points in ((11, 225), (11, 15), (0, 15), (5, 15)):
+        rows.append(
+            {c: 0.5 for c in ALPHA_COLUMNS}
+            | {"method": "fiber3d", "system": "guo", "scheme": "vv", "n_particles": n, "damping_mass": "full"}
+            | {"reference_step": "dt_guo", "fit": "linearized", "n_points": points, "alpha": 6.0 + points / 1000}
+        )
+    tex = paper_alpha_table(pd.DataFrame(rows), "fiber3d", "full", particles=[11])
+    assert tex.count(" 11 ") == 1 and "6.2250" in tex and "infinite" in tex
+    assert " 5 " not in tex

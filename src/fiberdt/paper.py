@@ -496,6 +496,9 @@ def alpha_table(
     rows = alpha[(alpha.method == method) & (alpha.damping_mass == damping_mass) & (alpha.reference_step == reference_step)]
     if particles is not None:
         rows = rows[rows.n_particles.isin([*particles, 0])]
+        # an N both in the DOE and in the sweep: the fit with more points (the DOE's)
+        key = ["system", "scheme", "n_particles", "fit"]
+        rows = rows.sort_values("n_points", ascending=False, kind="stable").drop_duplicates(key).sort_index()
     frame = (
         rows[ALPHA_PAPER_COLUMNS]
         .assign(n_particles=rows.n_particles.map(particle_count_label))
