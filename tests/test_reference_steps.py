@@ -54,3 +54,18 @@ def test_bad_material_names_the_key():
         Material(radius=1.0, density=1.0, poisson=0.5)
     with pytest.raises(ValueError, match="damping_mass"):
         dashpot_mass_ratio("half")
+
+
+@pytest.mark.parametrize("youngs_modulus", [1e9, 5e9])
+def test_the_forks_reference_step_and_formula_as_its_source_writes_them(youngs_modulus):
+    """bond_gran.cpp: Me = m1 m2 / (m1 + m2), K = Y A / l_b, getMinDt
+    returns sqrt(Me / K) / (1 + 2.93 beta)."""
+    from fiberdt.reference_steps import fork_reference_step, fork_step
+
+    m = GLASS.density * 4.0 / 3.0 * math.pi * GLASS.radius**3
+    me = m * m / (m + m)
+    k = youngs_modulus * math.pi * GLASS.radius**2 / (2.0 * GLASS.radius)
+    assert fork_reference_step(GLASS, youngs_modulus) == pytest.approx(math.sqrt(me / k), rel=1e-14)
+    assert fork_reference_step(GLASS, youngs_modulus) == pytest.approx(guo_step(GLASS, youngs_modulus) / math.sqrt(2.0), rel=1e-14)
+    for beta in (0.0, 0.5, 100.0):
+        assert fork_step(GLASS, youngs_modulus, beta, 2.93) == pytest.approx(math.sqrt(me / k) / (1.0 + 2.93 * beta), rel=1e-14)

@@ -96,3 +96,68 @@ def test_worst_unsafe_residual_is_the_largest_overestimate():
     assert fit.worst_unsafe_residual == pytest.approx(min(((ratio - fitted) / ratio).min(), 0.0), rel=1e-12)
     assert fit.worst_unsafe_residual < 0
     assert fit_linearized(BETA, model_ratio(1.0, BETA)).worst_unsafe_residual == pytest.approx(0.0, abs=1e-12)
+
+
+def _doe(alphas: dict, velocities=(1.0,)):
+    """A DOE with a known alpha per (scheme, N) against dt_Guo; the fork's
+    reference step is dt_Guo / sqrt(2), so its alpha is the same curve rescaled."""
+    import pandas as pd
+
+    rows = []
+    for (scheme, n), alpha in alphas.items():
+        for e in (1e9, 4e9):
+            for v in velocities:
+                for b in np.linspace(0, 200, 9):
+                    guo = 2.6e-6 * (1e9 / e) ** 0.5
+                    rows.append(
+                        {
+                            "scheme": scheme,
+                            "n_particles": n,
+                            "youngs_modulus": e,
+                            "velocity": v,
+                            "beta": b,
+                            "dt_crit": guo * float(model_ratio(alpha, b)),
+                            "dt_guo": guo,
+                            "dt_sqrt_me_k": guo / np.sqrt(2.0),
+                        }
+                    )
+    return pd.DataFrame(rows)
+
+
+def test_fit_doe_fits_each_case_against_both_reference_steps():
+    from fiberdt.regression import ALPHA_COLUMNS, fit_doe
+
+    table, residuals = fit_doe(
+        _doe({("vv", 10): 4.0, ("euler", 100): 3.0}, (1.0, 100.0)), method="eigen", system="axial", damping_mass="full"
+    )
+    assert list(table.columns) == ALPHA_COLUMNS
+    assert len(table) == 2 * 2 * 2  # cases x reference steps x fits
+    guo = table[table.reference_step == "dt_guo"].set_index(["scheme", "n_particles", "fit"]).alpha
+    assert guo[("vv", 10, "linearized")] == pytest.approx(4.0, rel=1e-10)
+    assert guo[("euler", 100, "nonlinear")] == pytest.approx(3.0, rel=1e-8)
+    fork = table[(table.reference_step == "sqrt_me_k") & (table.fit == "linearized")].set_index("scheme").alpha
+    # dt / (dt_Guo / sqrt 2) = sqrt 2 / (1 + alpha beta): linearised slope of sqrt(2)-scaled data, exactly
+    beta = np.linspace(0, 200, 9)
+    ratio = np.sqrt(2.0) * model_ratio(4.0, beta)
+    expected = np.sum(beta * (1 / ratio - 1)) / np.sum(beta * beta)
+    assert fork["vv"] == pytest.approx(expected, rel=1e-10)
+    assert set(table.method) == {"eigen"} and set(table.system) == {"axial"} and set(table.damping_mass) == {"full"}
+    assert list(residuals.columns[:4]) == ["fit", "youngs_modulus", "velocity", "beta"]
+    assert len(residuals) == 2 * 2 * 2 * 2 * 2 * 9  # cases x references x fits x E x v x beta
+    one = residuals[(residuals.scheme == "vv") & (residuals.reference_step == "dt_guo") & (residuals.fit == "linearized")]
+    assert one.residual.abs().max() < 1e-12 and one.n_particles.unique().tolist() == [10]
+    assert sorted(one.velocity.unique()) == [1.0, 100.0]
+
+
+def test_read_alpha_tables_stacks_and_refuses_a_missing_column(tmp_path):
+    from fiberdt.io import TableError
+    from fiberdt.regression import fit_doe, read_alpha_tables
+
+    table, _ = fit_doe(_doe({("vv", 10): 4.0}), method="eigen", system="axial", damping_mass="full")
+    table.to_csv(tmp_path / "a.csv", index=False)
+    table.assign(n_particles=20).to_csv(tmp_path / "b.csv", index=False)
+    stacked = read_alpha_tables([tmp_path / "a.csv", tmp_path / "b.csv"])
+    assert len(stacked) == 2 * len(table) and sorted(stacked.n_particles.unique()) == [10, 20]
+    table.drop(columns="alpha").to_csv(tmp_path / "c.csv", index=False)
+    with pytest.raises(TableError, match="alpha"):
+        read_alpha_tables([tmp_path / "a.csv", tmp_path / "c.csv"])
