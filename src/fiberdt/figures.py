@@ -464,8 +464,8 @@ def residuals(fits: Mapping[tuple[str, str, str, int], pd.DataFrame]) -> plt.Fig
         ax.axhline(0.0, color="0.3", linewidth=0.8)
         ax.set_yscale("symlog", linthresh=1.0)
         ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
-        ax.set_title(f"{fit} fit")
-    axes[0].set_ylabel("(observed $-$ fitted) / observed (%, symlog)\nbelow 0: the fitted step is unsafe")
+        ax.set_title(f"{fit} fit (symlog axis)")
+    axes[0].set_ylabel("(observed $-$ fitted) / observed (%)\nbelow 0: fitted step unsafe")
     _legend_below(fig, axes, ncol=4)
     return fig
 
