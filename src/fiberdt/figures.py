@@ -26,11 +26,10 @@ from .io import atomic_path
 from .regression import FITS, alpha_row, model_ratio
 from .schemes import SCHEMES
 
-#: One colour, label and marker per method, kept across figures. Sizes
-#: differ where series can coincide (damped Euler and exact VV do).
 #: Marker shapes of series that may coincide, in drawing order.
 SERIES_MARKERS = ("o", "s", "D", "^", "v", "P")
-
+#: One colour, label and marker per method, kept across figures. Sizes
+#: differ where series can coincide (damped Euler and exact VV do).
 STYLE = {
     "euler": {"color": "#0072B2", "label": SCHEMES["euler"].label, "marker": "o", "size": 7.0, "fill": "none"},
     "vv_paper": {"color": "#E69F00", "label": SCHEMES["vv_paper"].label, "marker": "s", "size": 4.0, "fill": "full"},
@@ -168,18 +167,18 @@ def _nearest(values, target: float) -> float:
     return float(values[np.argmin(np.abs(values - target))])
 
 
+def _marker_style(style: dict) -> dict:
+    """``plot`` keywords of a marker style (``marker, color``, optional ``size, fill``)."""
+    return {
+        "marker": style["marker"],
+        "color": style["color"],
+        "markersize": style.get("size", 3.5),
+        "fillstyle": style.get("fill", "full"),
+    }
+
+
 def _marker(ax, x, y, style: dict, label: str, **kwargs):
-    ax.plot(
-        x,
-        y,
-        marker=style["marker"],
-        color=style["color"],
-        linestyle="none",
-        markersize=style.get("size", 3.5),
-        fillstyle=style.get("fill", "full"),
-        label=label,
-        **kwargs,
-    )
+    ax.plot(x, y, linestyle="none", label=label, **_marker_style(style), **kwargs)
 
 
 def _fitted_curve(ax, data: pd.DataFrame, alpha: float | None, color: str, linestyle: str = "-") -> None:
@@ -371,16 +370,7 @@ def alpha_vs_particles(
     for scheme in [s for s in STYLE if s in set(table[table.method == "eigen"].scheme)]:
         rows = table[(table.method == "eigen") & (table.scheme == scheme)].sort_values("n_particles")
         style = STYLE[scheme]
-        ax.plot(
-            rows.n_particles,
-            rows.alpha,
-            marker=style["marker"],
-            color=style["color"],
-            markersize=style["size"],
-            fillstyle=style["fill"],
-            linewidth=0.8,
-            label=f"{style['label']}, axial chain",
-        )
+        ax.plot(rows.n_particles, rows.alpha, linewidth=0.8, label=f"{style['label']}, axial chain", **_marker_style(style))
     for model, style in MODEL_STYLE.items():
         rows = table[(table.method == "fiber3d") & (table.system == model) & (table.scheme == "vv")]
         rows = rows.drop_duplicates("n_particles").sort_values("n_particles")
@@ -442,15 +432,20 @@ def alpha_vs_particles(
     return fig
 
 
+def _residual_order(item) -> tuple:
+    """Eigen schemes first, in STYLE's order (large open markers first: their
+    residuals nearly coincide), then LIGGGHTS."""
+    method, _, scheme, _ = item[0]
+    return (method != "eigen", list(STYLE).index(scheme) if method == "eigen" else 0, item[0])
+
+
 @_rc
 def residuals(fits: Mapping[tuple[str, str, str, int], pd.DataFrame]) -> plt.Figure:
     """Relative residuals of dt/dt_Guo against beta, per fit: ``fits`` maps
     (method, system, scheme, n) to a residual table."""
     fig, axes = _figure(2.9, ncols=2, width=2 * COLUMN_WIDTH, sharey=True)
     for ax, fit in zip(axes, FITS, strict=True):
-        # eigen schemes in STYLE's order, large open markers first (their residuals nearly coincide)
-        order = lambda kv: (kv[0][0] != "eigen", list(STYLE).index(kv[0][2]) if kv[0][0] == "eigen" else 0, kv[0])  # noqa: E731
-        for (method, system, scheme, n), table in sorted(fits.items(), key=order):
+        for (method, system, scheme, n), table in sorted(fits.items(), key=_residual_order):
             if method == "liggghts":
                 style = {**GEOMETRY_STYLE[system], "size": 3.5, "fill": "full"}
                 label = f"LIGGGHTS {GEOMETRY_STYLE[system]['label']}, N={n}"
@@ -714,11 +709,6 @@ def fibers(frames: list[tuple[int, pd.DataFrame]], meta: Mapping) -> plt.Figure:
     return fig
 
 
-def _method_marker(method: str) -> dict:
-    style = STYLE[method]
-    return {"marker": style["marker"], "color": style["color"], "markersize": style["size"], "fillstyle": style["fill"]}
-
-
 @_rc
 def method_ratios(curves: pd.DataFrame, alpha_table: pd.DataFrame | None, n_particles: int) -> plt.Figure:
     """The notebook's comparison of methods at one N: ``dt_Guo/dt_c - 1``
@@ -729,7 +719,7 @@ def method_ratios(curves: pd.DataFrame, alpha_table: pd.DataFrame | None, n_part
     for method in [m for m in STYLE if m in set(curves.method)]:
         rows = curves[curves.method == method]
         positive = rows[rows.dt_ratio > 0]
-        marker = _method_marker(method) | {"linestyle": "none", "label": STYLE[method]["label"]}
+        marker = _marker_style(STYLE[method]) | {"linestyle": "none", "label": STYLE[method]["label"]}
         axes[0].plot(positive.beta, 1 / positive.dt_ratio - 1, **marker)
         axes[1].plot(positive.beta, positive.dt_ratio, **marker)
         value = _alpha(alpha_table, "eigen", method, n_particles)
@@ -759,15 +749,14 @@ def safety_ratios(verdicts: pd.DataFrame, tolerance: float) -> plt.Figure:
     zoom = 5.0 * 100 * tolerance
     for method in [m for m in STYLE if m in set(verdicts.method)]:
         rows = verdicts[verdicts.method == method].sort_values("beta")
-        marker = _method_marker(method)
+        marker = _marker_style(STYLE[method])
         axes[0].plot(rows.beta, rows.ratio, linewidth=0.8, label=STYLE[method]["label"], **marker)
         percent = 100 * (rows.ratio - 1)
         inside = percent.abs() <= zoom
         axes[1].plot(rows.beta[inside], percent[inside], linewidth=0.8, **marker)
-        outside = rows[~inside]
-        edge = np.where(percent[~inside] > 0, zoom, -zoom)
-        for beta, y in zip(outside.beta, edge, strict=True):
-            axes[1].plot([beta], [y], marker="^" if y > 0 else "v", color=STYLE[method]["color"], markersize=3, linestyle="none")
+        for side, shape in ((1, "^"), (-1, "v")):
+            beyond = side * percent > zoom
+            axes[1].plot(rows.beta[beyond], np.full(beyond.sum(), side * zoom), shape, color=STYLE[method]["color"], markersize=3)
     axes[0].set_ylim(bottom=0.0)
     axes[0].axhline(1.0, color="0.3", linewidth=0.8)
     axes[1].axhspan(-100 * tolerance, 100 * tolerance, color="0.85", label=f"agrees (within {tolerance:.0%})", zorder=0)
