@@ -245,3 +245,12 @@ def test_banded_storage_round_trips_and_bounds_the_spectrum():
     assert np.abs(np.triu(dense, 4)).max() == 0.0
     assert np.linalg.eigvalsh(dense).max() <= k.gershgorin() * (1 + 1e-12)
     assert np.linalg.eigvalsh(dense).min() > -1e-6 * np.abs(dense).max()  # positive semidefinite
+
+
+def test_the_closures_infinite_fiber_answers_where_the_radius_hovers_at_one(maps):
+    """At beta = 1 the longest bending waves are so slow that the closure's
+    spectral radius sits at 1 up to round-off; Brent's method stalled there
+    (`fiberdt timestep --scheme vv_paper --beta 1` crashed). The bound must
+    answer, and lie below a finite fiber's step."""
+    infinite = infinite_fiber_steps(maps["vv_paper"], fiber(1.0, None)).dt_crit
+    assert 0 < infinite <= critical_steps(maps["vv_paper"], fiber(1.0, 40)).dt_crit * (1 + 1e-9)

@@ -175,3 +175,11 @@ def test_vv_paper_mode_bound_equals_spectral_radius_scan(maps, zeta):
     a direct scan of the spectral radius."""
     bound = mode_critical_omega_dt(maps["vv_paper"], [zeta])[0]
     assert bound == pytest.approx(_first_crossing_by_scan(maps["vv_paper"], zeta), rel=1e-6)
+
+
+def test_the_bisection_fallback_finds_a_crossing_through_noise():
+    from fiberdt.stability import _bisect_crossing
+
+    rng = np.random.default_rng(1)
+    crossing = _bisect_crossing(lambda x: x - 0.3 + 1e-13 * rng.normal(), 0.0, 1.0, rtol=1e-15)
+    assert crossing == pytest.approx(0.3, abs=1e-12)

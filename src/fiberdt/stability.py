@@ -233,7 +233,27 @@ class DenseSolver:
         from scipy.optimize import brentq
 
         offset = 1.0 if self.spectral_radius(lo) < 1.0 - self.rho_tolerance else stable_limit
-        return brentq(lambda dt: self.spectral_radius(dt) - offset, lo, hi, xtol=1e-300, rtol=1e-15)
+
+        def excess(dt):
+            return self.spectral_radius(dt) - offset
+
+        try:
+            return brentq(excess, lo, hi, xtol=1e-300, rtol=1e-15)
+        except RuntimeError:
+            # A spectral radius that hovers at the threshold (a slow, nearly
+            # marginal mode's round-off, e.g. the longest bending waves) can
+            # stall Brent's method; bisection always converges.
+            return _bisect_crossing(excess, lo, hi, rtol=1e-15)
+
+
+def _bisect_crossing(function, lo: float, hi: float, rtol: float) -> float:
+    """The crossing of ``function`` from below 0 (at ``lo``) to above (at ``hi``), to ``rtol``."""
+    while hi - lo > rtol * hi:
+        middle = 0.5 * (lo + hi)
+        if middle in (lo, hi):
+            break
+        lo, hi = (lo, middle) if function(middle) > 0 else (middle, hi)
+    return 0.5 * (lo + hi)
 
 
 def _rigid_complement(stiffness: np.ndarray, damping: np.ndarray) -> np.ndarray:
