@@ -14,6 +14,8 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
+from .reference_steps import model_ratio
+
 VERDICTS = ("unsafe", "agrees", "conservative")
 
 
@@ -165,7 +167,7 @@ def fork_verdict(sweeps: list[pd.DataFrame], fork_alpha: float) -> pd.DataFrame:
     frames = []
     for sweep in sweeps:
         frame = sweep.copy()
-        frame["dt_fork"] = frame.dt_sqrt_me_k / (1.0 + fork_alpha * frame.beta)
+        frame["dt_fork"] = frame.dt_sqrt_me_k * model_ratio(fork_alpha, frame.beta)
         frame["dt_exact"] = frame.dt_crit
         frame["fork_over_exact"] = frame.dt_fork / frame.dt_exact
         frame["safe"] = frame.fork_over_exact <= 1.0

@@ -23,7 +23,8 @@ from matplotlib.patches import Circle
 
 from .config import reference_level
 from .io import atomic_path
-from .regression import FITS, alpha_row, model_ratio
+from .reference_steps import model_ratio
+from .regression import FITS, alpha_row
 from .schemes import SCHEMES
 
 #: Marker shapes of series that may coincide, in drawing order.

@@ -5,7 +5,16 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from .material import Material
+
+
+def model_ratio(alpha: float, beta) -> np.ndarray:
+    """``1 / (1 + alpha beta)``: the damped step over its reference step in
+    the fitted formula (the study's against ``dt_Guo``, the fork's against
+    ``sqrt(Me / K)``)."""
+    return 1.0 / (1.0 + alpha * np.asarray(beta, dtype=float))
 
 
 def rayleigh_step(material: Material, youngs_modulus: float) -> float:
@@ -43,4 +52,4 @@ def fork_reference_step(material: Material, youngs_modulus: float) -> float:
 def fork_step(material: Material, youngs_modulus: float, beta: float, alpha: float) -> float:
     """The step (s) the fork's ``fix check/timestep/bond`` recommends:
     ``sqrt(Me / K) / (1 + alpha beta)``, with its published ``alpha``."""
-    return fork_reference_step(material, youngs_modulus) / (1.0 + alpha * beta)
+    return fork_reference_step(material, youngs_modulus) * float(model_ratio(alpha, beta))

@@ -24,6 +24,8 @@ import pandas as pd
 import statsmodels.api as sm
 from scipy import stats
 
+from .reference_steps import model_ratio
+
 ALPHA_COLUMNS = [
     "method",
     "system",
@@ -83,11 +85,6 @@ def read_alpha_tables(paths) -> pd.DataFrame:
     from .io import read_table
 
     return pd.concat([read_table(p, ALPHA_COLUMNS) for p in paths], ignore_index=True)
-
-
-def model_ratio(alpha: float, beta) -> np.ndarray:
-    """``dt / dt_Guo`` of the model."""
-    return 1.0 / (1.0 + alpha * np.asarray(beta, dtype=float))
 
 
 def _usable(beta, ratio) -> tuple[np.ndarray, np.ndarray, int]:

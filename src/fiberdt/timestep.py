@@ -30,7 +30,7 @@ from pathlib import Path
 from .amplification import packaged_maps
 from .fiber import Fiber
 from .fiber3d import critical_steps, infinite_fiber_steps
-from .reference_steps import fork_step, hertz_step, rayleigh_step
+from .reference_steps import fork_step, hertz_step, model_ratio, rayleigh_step
 from .stability import modal_critical_time_step
 
 #: The shipped alpha table (``make package-alpha`` copies the rule's
@@ -187,7 +187,7 @@ def critical_time_step(
         dt_rayleigh=rayleigh_step(material, e),
         dt_hertz=hertz_step(material, e, velocity),
         dt_guo=fiber.guo_step,
-        dt_fitted=fiber.guo_step / (1.0 + fitted[0] * fiber.beta) if fitted else None,
+        dt_fitted=fiber.guo_step * float(model_ratio(fitted[0], fiber.beta)) if fitted else None,
         dt_fork=fork_step(material, e, fiber.beta, fork) if fork is not None else None,
         dt_exact=dt_exact,
         dt_recommended=safety * dt_exact,
