@@ -178,8 +178,9 @@ def test_vv_paper_mode_bound_equals_spectral_radius_scan(maps, zeta):
 
 
 def test_the_bisection_fallback_finds_a_crossing_through_noise():
-    from fiberdt.stability import _bisect_crossing
+    from fiberdt.stability import bisect_boundary
 
     rng = np.random.default_rng(1)
-    crossing = _bisect_crossing(lambda x: x - 0.3 + 1e-13 * rng.normal(), 0.0, 1.0, rtol=1e-15)
+    low, high = bisect_boundary(lambda x: x - 0.3 + 1e-13 * rng.normal() <= 0, 0.0, 1.0, rtol=1e-15)
+    crossing = 0.5 * (low + high)
     assert crossing == pytest.approx(0.3, abs=1e-12)

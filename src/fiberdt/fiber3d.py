@@ -49,7 +49,7 @@ import numpy as np
 from .amplification import AmplificationMaps
 from .chain import Chain
 from .fiber import Fiber
-from .stability import DenseSolver, _rigid_complement, chain_critical_time_step, mode_critical_omega_dt
+from .stability import DenseSolver, _rigid_complement, bisect_boundary, chain_critical_time_step, mode_critical_omega_dt
 
 #: Degrees of freedom of one sphere: translations, then rotations about x, y, z.
 DOFS = ("x", "y", "z", "rx", "ry", "rz")
@@ -312,10 +312,7 @@ def _bisect_definite(stable, k_max, c_max, rtol):
         if not np.any(grow):
             break
         low, high = np.where(grow, high, low), np.where(grow, 2.0 * high, high)
-    while np.any((high - low > rtol * low) & finite):
-        middle = 0.5 * (low + high)
-        ok = stable(middle)
-        low, high = np.where(ok, middle, low), np.where(ok, high, middle)
+    low, high = bisect_boundary(stable, low, high, rtol, active=finite)
     return np.where(finite, high, np.inf)
 
 

@@ -243,17 +243,21 @@ class DenseSolver:
             # A spectral radius that hovers at the threshold (a slow, nearly
             # marginal mode's round-off, e.g. the longest bending waves) can
             # stall Brent's method; bisection always converges.
-            return _bisect_crossing(excess, lo, hi, rtol=1e-15)
+            low, high = bisect_boundary(lambda dt: excess(float(dt)) <= 0.0, lo, hi, rtol=1e-15)
+            return float(0.5 * (low + high))
 
 
-def _bisect_crossing(function, lo: float, hi: float, rtol: float) -> float:
-    """The crossing of ``function`` from below 0 (at ``lo``) to above (at ``hi``), to ``rtol``."""
-    while hi - lo > rtol * hi:
-        middle = 0.5 * (lo + hi)
-        if middle in (lo, hi):
-            break
-        lo, hi = (lo, middle) if function(middle) > 0 else (middle, hi)
-    return 0.5 * (lo + hi)
+def bisect_boundary(stable, low, high, rtol: float, active=True):
+    """Shrink brackets ``[low, high]`` (``stable`` true at ``low``, false at
+    ``high``) until ``high - low <= rtol * low``; one problem or an array of
+    them at once (``stable`` takes and returns arrays), brackets where
+    ``active`` is false left as they are. Returns ``(low, high)``."""
+    low, high = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
+    while np.any((high - low > rtol * low) & active):
+        middle = 0.5 * (low + high)
+        ok = stable(middle)
+        low, high = np.where(ok, middle, low), np.where(ok, high, middle)
+    return low, high
 
 
 def _rigid_complement(stiffness: np.ndarray, damping: np.ndarray) -> np.ndarray:

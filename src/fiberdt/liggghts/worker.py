@@ -64,7 +64,8 @@ def die_with_parent(parent: int | None = None) -> None:
     except (OSError, AttributeError):
         return
     # checked after prctl: a parent that dies from here on sends the signal
-    if os.getppid() != parent if parent is not None else os.getppid() == 1:
+    orphaned = os.getppid() != parent if parent is not None else os.getppid() == 1
+    if orphaned:
         os._exit(1)
 
 
