@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from .reference_steps import model_ratio
+from .regression import alpha_row
 
 VERDICTS = ("unsafe", "agrees", "conservative")
 
@@ -101,20 +102,9 @@ def read_published(path) -> pd.DataFrame:
 
 
 def _linearized(alpha: pd.DataFrame | None, method: str, scheme: str, n: int, damping_mass: str, reference: str, system=None):
-    if alpha is None or alpha.empty:
-        return np.nan
-    keep = (
-        (alpha.method == method)
-        & (alpha.scheme == scheme)
-        & (alpha.n_particles == n)
-        & (alpha.damping_mass == damping_mass)
-        & (alpha.reference_step == reference)
-        & (alpha.fit == "linearized")
-    )
-    if system is not None:
-        keep &= alpha.system == system
-    rows = alpha[keep]
-    return float(rows.alpha.iloc[0]) if len(rows) else np.nan
+    """The linearised alpha of one case, NaN where the table has none."""
+    row = alpha_row(alpha, method, scheme, n, "linearized", damping_mass, system=system, reference_step=reference)
+    return np.nan if row is None else float(row.alpha)
 
 
 def reconciliation(
