@@ -515,8 +515,8 @@ def test_the_nearest_published_value_is_named_with_its_convention():
     )
     sentence = nearest_to_published(table, "liggghts")
     assert "3D fiber with Guo's bond" in sentence and "effective" in sentence and "3.0857" in sentence
-    assert "+5.3" in sentence
-    assert nearest_to_published(table, "eigen") == NOT_COMPUTED
+    assert "+5.3" in sentence and sentence.endswith(".")
+    assert nearest_to_published(table, "eigen") == ""  # no stray "n/a." after the sentence that says why
 
 
 def test_the_3d_alpha_table_prints_each_fit_once():
@@ -605,7 +605,7 @@ def test_the_paper_sets_the_bonds_side_by_side():
     body = [line for line in table.splitlines() if line.startswith(("head-on", "crosswise", "oblique"))]
     assert len(body) == 3 * 2 * 2
     # head-on, full, dt_guo: composite 1.25, fork 2.5
-    assert re.split(r"\s*&\s*|\s*\\\\", body[0])[:5] == ["head-on", "full", "dt\\_guo", "1.2500", "2.5000"]
+    assert re.split(r"\s*&\s*|\s*\\\\", body[0])[:5] == ["head-on", "full", "dt\\_Guo", "1.2500", "2.5000"]
 
 
 def test_reconciliation_has_a_column_per_liggghts_bond_and_geometry():
@@ -1052,6 +1052,28 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
     assert text.startswith("Of the fork's 3 example decks, 2 build fibers the linear model judges (the other 1: nonlinear bond damping)")
     assert "under the fork's bond every deck's step is stable (at most 0.91 times the exact step, beam)" in text
     assert "under Guo's bond 1 of 2 decks' steps are unstable (at most 1.41 times the exact step, beam)" in text
+
+
+def test_the_decks_table_is_its_rows_under_both_bonds():
+    """fork_examples.tex: one line per judged deck with its ratio, verdict and
+    binding family under the fork's bond and under Guo's, from the table."""
+    from fiberdt.presentation.paper import fork_examples_table
+
+    decks = pd.DataFrame(
+        [
+            {"example": "beam", "n_particles": 54, "ends": "clamped_one", "beta": 50.0, "dt_script": 2e-7, "dt_exact": 2.2e-7}
+            | {"script_over_exact": 0.907, "safe": True, "binding_mode": "axial", "script_over_guo": 1.408}
+            | {"safe_guo": False, "binding_mode_guo": "bending", "status": "judged"},
+            {"example": "drum", "n_particles": 20, "ends": "free", "beta": 1.0, "dt_script": 1e-7, "status": "nonlinear bond damping"},
+        ]
+    )
+    tex = fork_examples_table(decks)
+    header = next(line for line in tex.splitlines() if line.startswith("deck"))
+    assert "Guo: safe" in header and "Guo: binds" in header
+    body = [line for line in tex.splitlines() if line.startswith(("beam", "drum"))]
+    assert len(body) == 1
+    cells = [c.strip() for c in body[0].removesuffix("\\\\").split("&")]
+    assert cells[1:3] == ["54", "one clamped"] and cells[6:] == ["0.907", "yes", "axial", "1.408", "no", "bending"]
 
 
 def test_each_candidate_convention_is_read_with_its_fits_r2(repo):

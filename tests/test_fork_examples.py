@@ -41,6 +41,9 @@ def test_each_judged_deck_is_its_fibers_exact_step(examples):
         assert judged.loc[row.example, "dt_exact"] == pytest.approx(dense.dt_crit, rel=1e-8), row.example
         assert judged.loc[row.example, "script_over_exact"] == pytest.approx(row.dt_script / dense.dt_crit, rel=1e-8)
         assert judged.loc[row.example, "safe"] == (row.dt_script <= dense.dt_crit)
+        guo = critical_steps(vv, fiber, "guo", "dense", clamped=clamped)
+        assert judged.loc[row.example, "dt_exact_guo"] == pytest.approx(guo.dt_crit, rel=1e-8), row.example
+        assert judged.loc[row.example, "safe_guo"] == (row.dt_script <= guo.dt_crit)
 
 
 def test_a_clamped_deck_holds_its_first_sphere(examples):

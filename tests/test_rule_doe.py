@@ -166,3 +166,20 @@ def test_a_ratio_just_above_one_is_not_printed_as_one():
     from fiberdt.presentation.paper import ratio_text
 
     assert [ratio_text(v) for v in (1.0004, 0.99996, 1.0, 1234.5, 0.04443)] == ["1.0004", "0.99996", "1", "1.23e+03", "0.0444"]
+
+
+def test_the_fork_formulas_are_also_read_in_the_other_convention():
+    """The rules section reads one damping convention; the fork's formulas,
+    whose verdict turns with it, are also said in the other, from its rows."""
+    from fiberdt.presentation.paper import ratio_text, rules_other_convention
+
+    frame = long_frame().assign(note="")
+    frame.loc[frame.rule == "guo", "rule"] = "fork_getmindt"
+    effective = frame.assign(damping_mass="effective", ratio=frame.ratio / 4)
+    summary = rule_summary(pd.concat([frame, effective], ignore_index=True))
+    text = rules_other_convention(summary, "full")
+    row = summary[(summary.damping_mass == "effective") & (summary.rule == "fork_getmindt")].iloc[0]
+    assert text.startswith("With effective-mass dashpots instead, fork getMinDt is safe at")
+    assert f"safe at {100 * row.safe_fraction:.0f}\\,\\% of the points with Guo's bond (worst {ratio_text(row.worst_ratio)})" in text
+    assert "mercury" not in text.lower()  # a rule the convention does not turn is not repeated
+    assert rules_other_convention(summary[summary.damping_mass == "full"], "full") == ""

@@ -971,7 +971,7 @@ def fibers(frames: list[tuple[int, pd.DataFrame]], meta: Mapping) -> plt.Figure:
         ax.set_title(title, fontsize=7)
     fig.suptitle(
         f"{geometry.replace('_', '-')} collision, E = {meta['youngs_modulus'] / 1e9:.3g} GPa, beta = {meta['beta']:g}, "
-        f"v = {meta['velocity']:g} m/s, dt = {meta['dt']:.3g} s; largest displacement {largest * 1e6:.3g} um",
+        f"v = {meta['velocity']:g} m/s, dt = {meta['dt']:.3g} s; largest displacement {largest * 1e6:.3g} $\\mu$m",
         fontsize=7,
     )
     for mol, color in colors.items():

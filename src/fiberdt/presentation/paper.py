@@ -69,6 +69,20 @@ def tex_number(value: float, digits: int = 3) -> str:
     return f"${mantissa}\\times 10^{{{int(exponent)}}}$"
 
 
+def within_percent(ratios) -> str:
+    """The bound "within X %" of ``ratios`` about 1: the largest
+    ``|ratio - 1|`` in per cent, rounded *up* to two significant digits, so
+    that the sentence it ends holds for every ratio."""
+    deviations = [abs(r - 1) * 100 for r in np.atleast_1d(np.asarray(ratios, dtype=float)) if math.isfinite(r)]
+    if not deviations:
+        return NOT_COMPUTED
+    largest = max(deviations)
+    if largest == 0:
+        return "0"
+    scale = 10.0 ** (math.floor(math.log10(largest)) - 1)
+    return f"{math.ceil(round(largest / scale, 9)) * scale:.2g}"
+
+
 def value_range(values, fmt: str, dash: str = "--") -> str:
     """``lo--hi`` in ``fmt``, or one value when both ends print alike."""
     values = [v for v in np.atleast_1d(np.asarray(values, dtype=float)) if math.isfinite(v)]
@@ -371,11 +385,15 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
             damped = rows[rows.beta > 0]
             lines += [
                 _macro(f"MeasuredOverPredicted{macro}", value_range(damped.dt_crit / damped.dt_predicted, "{:.4f}")),
+                _macro(f"MeasuredOffPredicted{macro}", within_percent(damped.dt_crit / damped.dt_predicted)),
                 _macro(f"MeasuredOverAxial{macro}", value_range(damped.dt_crit / damped.dt_axial, "{:.3f}")),
                 _macro(f"RunsMean{macro}", f"{rows.runs.mean():.1f}"),
             ]
         else:
-            lines += [_macro(f"{m}{macro}", NOT_COMPUTED) for m in ("MeasuredOverPredicted", "MeasuredOverAxial", "RunsMean")]
+            lines += [
+                _macro(f"{m}{macro}", NOT_COMPUTED)
+                for m in ("MeasuredOverPredicted", "MeasuredOffPredicted", "MeasuredOverAxial", "RunsMean")
+            ]
     if _present(doe):
         undamped = doe[doe.beta == 0]
         lines += [
@@ -512,11 +530,11 @@ def bonds_table(data: PaperData) -> str:
     side, one row per geometry, damping convention and reference step."""
     study, rows = data.study, []
     for geometry, dm, reference in itertools.product(study.liggghts.geometries, study.damping_masses, ("dt_guo", "sqrt_me_k")):
-        row = {"geometry": geometry.replace("_", "-"), "damping mass": dm, "reference": reference}
+        row = {"geometry": geometry.replace("_", "-"), "damping mass": dm, "reference": REFERENCE_CELLS[reference]}
         for bond in study.liggghts_bonds:
             method = liggghts_method(bond)
             found = alpha_row(data.alpha, method, "vv", study.liggghts.spheres, "linearized", dm, system=geometry, reference_step=reference)
-            row[bond] = _alpha_fmt(found)
+            row[BOND_HEADERS[bond]] = _alpha_fmt(found)
         rows.append(row)
     return to_latex(pd.DataFrame(rows))
 
@@ -537,6 +555,10 @@ RECONCILED_LABELS = {
     "alpha_liggghts_guo_oblique": "LIGGGHTS oblique with Guo's bond",
 }
 REFERENCE_LABELS = {"dt_guo": "$\\Delta t_{\\mathrm{Guo}}$", "sqrt_me_k": "$\\sqrt{M_e/K}$"}
+#: The reference steps as table cells (plain text: table cells are escaped).
+REFERENCE_CELLS = {"dt_guo": "dt_Guo", "sqrt_me_k": "sqrt(Me/K)"}
+#: The LIGGGHTS bonds as table headers.
+BOND_HEADERS = {"composite": "composite bond", "fork": "fork's bond", "guo": "Guo's bond"}
 
 
 def _nearest_alpha(rows: pd.DataFrame):
@@ -553,17 +575,19 @@ def _nearest_alpha(rows: pd.DataFrame):
 
 
 def nearest_to_published(reconciliation: pd.DataFrame, method: str) -> str:
-    """The sentence naming which of this pipeline's alphas, in any
-    convention, lies nearest a published one, and by how much."""
+    """The sentence (with its full stop) naming which of this pipeline's
+    alphas, in any convention, lies nearest a published one, and by how
+    much; empty when the study computes none to compare (the sentence
+    before it says so)."""
     rows = reconciliation[reconciliation.method == method] if len(reconciliation) else reconciliation
     best = _nearest_alpha(rows)
     if best is None:
-        return NOT_COMPUTED
+        return ""
     gap, label, value, row = best
     return (
         f"The nearest of these to the published {float(row.published_alpha):g} is {label} with the "
         f"{row.damping_mass} damping mass against {REFERENCE_LABELS[row.reference_step]}, {value:.4f} "
-        f"({100 * gap:+.1f}\\,\\%)"
+        f"({100 * gap:+.1f}\\,\\%)."
     )
 
 
@@ -953,11 +977,14 @@ def fork_examples_table(table: pd.DataFrame) -> str:
             "dt (s)": judged.dt_script,
             "exact (s)": judged.dt_exact,
             "dt/exact": judged.script_over_exact,
+            "safe": judged.safe.map({True: "yes", False: "no"}),
             "binds": judged.binding_mode,
-            "Guo's": judged.script_over_guo,
+            "Guo: dt/exact": judged.script_over_guo,
+            "Guo: safe": judged.safe_guo.map({True: "yes", False: "no"}),
+            "Guo: binds": judged.binding_mode_guo,
         }
     )
-    formats = {"beta": "{:g}", "dt (s)": "{:.2e}", "exact (s)": "{:.2e}", "dt/exact": "{:.3f}", "Guo's": "{:.3f}"}
+    formats = {"beta": "{:g}", "dt (s)": "{:.2e}", "exact (s)": "{:.2e}", "dt/exact": "{:.3f}", "Guo: dt/exact": "{:.3f}"}
     return to_latex(frame, formats)
 
 
@@ -1130,12 +1157,19 @@ def published_table(reconciliation: pd.DataFrame) -> str:
         ["method", "n_particles", "published_alpha", "damping_mass", "reference_step", "published_convention", *columns]
     ].copy()
     frame["published_convention"] = np.where(frame.published_convention, reconciliation.convention_source, "")
-    names = {"published_alpha": "published", "published_convention": "its conv.", "reference_step": "reference", "n_particles": "N"}
+    frame["reference_step"] = frame.reference_step.map(REFERENCE_CELLS)
+    names = {
+        "published_alpha": "published",
+        "published_convention": "its conv.",
+        "reference_step": "reference",
+        "n_particles": "N",
+        "damping_mass": "damping mass",
+    }
     names |= {c: c.removeprefix("alpha_").replace("liggghts_", "L.").replace("fiber3d_", "3D ") for c in columns}
     formats = {names[c]: "{:.3f}" for c in columns} | {"published": "{:g}"}
     frame = frame.rename(columns=names)
     # split in two (models; LIGGGHTS geometries) so that each fits the text width at 8 pt
-    key = ["method", "N", "published", "damping_mass", "reference", "its conv."]
+    key = ["method", "N", "published", "damping mass", "reference", "its conv."]
     models = [names[c] for c in columns if not c.startswith("alpha_liggghts_")]
     geometries = [names[c] for c in columns if c.startswith("alpha_liggghts_")]
     parts = [to_latex(frame[key + models], formats)]
@@ -1314,6 +1348,35 @@ def rules_by_damping(summary: pd.DataFrame, damping_mass: str) -> tuple[str, str
     return sentence + ".", damped + "."
 
 
+#: The rules whose verdict depends on the damping convention they are read in
+#: (the fork's formulas: the fork's own dashpots use the effective mass).
+CONVENTION_RULES = ("fork_getmindt", "fork_examples")
+
+
+def rules_other_convention(summary: pd.DataFrame, damping_mass: str) -> str:
+    """The fork's formulas judged in each damping convention of the summary
+    other than the section's (``damping_mass``): per rule and bond model the
+    share of points where it is safe and its worst ratio. The section reads
+    one convention; the fork's paragraph reads the fork's own; this says
+    both, so that "safe" there and "unsafe" here do not meet unexplained."""
+    from ..physics.rules import RULES
+
+    sentences = []
+    for other in sorted(set(summary.damping_mass) - {damping_mass}):
+        rows = summary[(summary.damping_mass == other) & summary.rule.isin(CONVENTION_RULES)]
+        clauses = []
+        for rule, group in rows.groupby("rule", sort=False):
+            verdicts = [
+                f"safe at {100 * row.safe_fraction:.0f}\\,\\% of the points with {_model_label(row.model)} "
+                f"(worst {ratio_text(row.worst_ratio)})"
+                for row in group.itertuples()
+            ]
+            clauses.append(f"{_tex_escape(RULES[rule].label)} is {_list(verdicts, '{}')}")
+        if clauses:
+            sentences.append(f"With {other}-mass dashpots instead, " + "; ".join(clauses) + ".")
+    return " ".join(sentences)
+
+
 def rule_macros(summary: pd.DataFrame | None, damping_mass: str) -> str:
     r"""``rules_numbers.tex``: the flag ``\ifrules``, the list of unsafe
     rules (``\RulesList``) and, per rule and bond model, its worst and best
@@ -1323,13 +1386,14 @@ def rule_macros(summary: pd.DataFrame | None, damping_mass: str) -> str:
     lines = ["% Generated by fiberdt.presentation.paper from the rules' summary. Do not edit."]
     lines += _flag("rules", present)
     if not present:
-        missing = ("RulesList", "RulesCount", "RulesBlindSentence", "RulesDampedSentence")
+        missing = ("RulesList", "RulesCount", "RulesBlindSentence", "RulesDampedSentence", "RulesOtherConvention")
         return "\n".join([*lines, *(_macro(m, NOT_COMPUTED) for m in missing)]) + "\n"
     rows = summary[summary.damping_mass == damping_mass]
     lines.append(_macro("RulesCount", rows.rule.nunique()))
     lines.append(_macro("RulesList", rules_list(summary, damping_mass)))
     blind, aware = rules_by_damping(summary, damping_mass)
     lines += [_macro("RulesBlindSentence", blind), _macro("RulesDampedSentence", aware)]
+    lines.append(_macro("RulesOtherConvention", rules_other_convention(summary, damping_mass)))
     for row in rows.itertuples():
         key = macro_letters(row.rule) + macro_letters(row.model)
         lines += [

@@ -52,6 +52,8 @@ FORK_EXAMPLE_COLUMNS = [
     "binding_mode",
     "dt_exact_guo",
     "script_over_guo",
+    "safe_guo",
+    "binding_mode_guo",
     "status",
 ]
 
@@ -127,6 +129,8 @@ def fork_example_steps(examples: pd.DataFrame, maps: AmplificationMaps) -> pd.Da
                 "binding_mode": fork.binding_mode,
                 "dt_exact_guo": guo.dt_crit,
                 "script_over_guo": row.dt_script / guo.dt_crit if guo.dt_crit > 0 else math.inf,
+                "safe_guo": bool(row.dt_script <= guo.dt_crit),
+                "binding_mode_guo": guo.binding_mode,
                 "status": "judged",
             }
         )
