@@ -988,7 +988,7 @@ def test_the_fork_conclusion_follows_each_models_verdict():
     text = fork_conclusion(fork, "effective")
     own, guo, why = text.split(". ")[:3]
     assert (
-        "fork's own bond" in own and "\\texttt{getMinDt} is safe (at most 0.68 times" in own and "step is safe (at most 0.91 times" in own
+        "fork's own bond" in own and "\\texttt{getMinDt} is safe (at most 0.680 times" in own and "step is safe (at most 0.910 times" in own
     )
     assert "Guo's bond" in guo and "unsafe at 50\\,\\% of the damped points (up to 1.06 times" in guo
     assert why.startswith("The verdicts differ by one term") and "100\\,\\% of these points for Guo's bond and at 0\\,\\%" in text
@@ -998,7 +998,7 @@ def test_the_fork_conclusion_follows_each_models_verdict():
     unsafe["safe"] = unsafe.formula_over_exact <= 1
     assert "differ" not in fork_conclusion(unsafe, "effective")
     other = fork_other_convention(fork, "effective")
-    assert other == "With full-mass dashpots: \\texttt{getMinDt} at most 0.96 (the fork's bond) and 1.49 (Guo's) times the exact step."
+    assert other == "With full-mass dashpots: \\texttt{getMinDt} at most 0.960 (the fork's bond) and 1.49 (Guo's) times the exact step."
     assert fork_convention(fork[fork.damping_mass == "full"]) == "full" and fork_convention(None) is None
 
 
@@ -1050,7 +1050,7 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
     )
     text = fork_examples_sentence(decks)
     assert text.startswith("Of the fork's 3 example decks, 2 build fibers the linear model judges (the other 1: nonlinear bond damping)")
-    assert "under the fork's bond every deck's step is stable (at most 0.91 times the exact step, beam)" in text
+    assert "under the fork's bond every deck's step is stable (at most 0.910 times the exact step, beam)" in text
     assert "under Guo's bond 1 of 2 decks' steps are unstable (at most 1.41 times the exact step, beam)" in text
 
 

@@ -149,9 +149,9 @@ def test_the_papers_rule_macros_exist_with_and_without_the_stage(repo):
         assert used <= defined | {"RulesList"} and "RulesList" in defined
     text = rule_macros(summary, "full")
     assert "\\rulestrue" in text and "\\rulesfalse" in rule_macros(None, "full")
-    assert "\\newcommand{\\RuleWorstRayleighTenGuo}{3}" in text
+    assert "\\newcommand{\\RuleWorstRayleighTenGuo}{3.00}" in text
     assert "10 \\% Rayleigh" in text and "10 % Rayleigh" not in text
-    assert "up to 3 times the exact step" in text
+    assert "up to 3.00 times the exact step" in text
     assert "no step at $\\beta$ from 0 to 1 (50\\,\\% of the points), safe where it gives one" in text
     assert "10 \\% Rayleigh" in rules_table(summary, "full")
     # one row per rule and bond model, six columns (a column group per

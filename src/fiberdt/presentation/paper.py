@@ -1259,13 +1259,16 @@ def _beta_range(low: float, high: float) -> str:
 
 
 def ratio_text(value: float) -> str:
-    """A ratio to the exact step in three significant digits, more where
-    those would print a ratio other than 1 as 1 (1.0004 is unsafe)."""
+    """A ratio to the exact step in three significant digits, trailing zeros
+    kept (2.001 is "2.00", a ratio, not the count "2"), more where those
+    would print a ratio other than 1 as 1 (1.0004 is unsafe)."""
     if not math.isfinite(value):
         return NOT_COMPUTED
+    if value == 1.0:
+        return "1"
     for digits in range(3, 10):
-        text = f"{value:.{digits}g}"
-        if float(text) != 1.0 or value == 1.0:
+        text = f"{value:#.{digits}g}"
+        if float(text) != 1.0:
             return text
     return f"{value:.10g}"
 
