@@ -1122,6 +1122,18 @@ def test_dodged_series_are_inside_the_axes():
     plt.close(fig)
 
 
+def test_many_dodged_series_stay_near_their_data():
+    """Seventeen rules drawn beside each other spread at most DODGE_SPAN
+    points in all: a fixed step per series drew a beta = 0 marker near 25."""
+    fig, ax = plt.subplots()
+    offsets = [figures._dodged(ax, k, 17).transform((0.0, 0.0))[0] - ax.transData.transform((0.0, 0.0))[0] for k in range(17)]
+    spread_points = (max(offsets) - min(offsets)) * 72.0 / fig.dpi
+    assert spread_points == pytest.approx(figures.DODGE_SPAN)
+    few = [figures._dodged(ax, k, 3).transform((0.0, 0.0))[0] for k in range(3)]
+    assert (few[1] - few[0]) * 72.0 / fig.dpi == pytest.approx(figures.DODGE)  # few series keep the full step
+    plt.close(fig)
+
+
 def test_a_published_value_without_its_n_gets_no_verdict():
     """A study without the published N (the smoke study) says so instead of
     'no scheme gives 2.82' or 'no measurement reproduces 2.93'."""

@@ -58,6 +58,8 @@ MODEL_STYLE = {
     "composite": {"color": "0.15", "linestyle": "--", "label": "3D fiber, LIGGGHTS bond"},
     "fork": {"color": "#D55E00", "linestyle": ":", "label": "3D fiber, the fork's bond"},
 }
+#: Small dots at the DOE's levels on a model's line (its beta levels are sparse).
+DOE_DOTS = {"marker": ".", "markersize": 3.0}
 #: The families of the 3D fiber: marker per binding mode.
 MODE_STYLE = {
     "axial": {"marker": "s", "color": "#0072B2"},
@@ -74,6 +76,9 @@ REFERENCE_STYLE = {
 #: Sideways shift (points) between neighbouring series that often coincide
 #: (LIGGGHTS geometries and velocities, the detector's cases).
 DODGE = 3.0
+#: The widest the dodged series of one axes may spread (points): with many
+#: series (17 rules) a fixed step drew a beta = 0 marker near beta = 25.
+DODGE_SPAN = 16.0
 COLUMN_WIDTH = 3.4  # inches, one column of a two-column paper
 RC = {
     "font.size": 8,
@@ -438,10 +443,13 @@ def _references(ax, references: pd.DataFrame | pd.Series | None, x: str | None, 
 
 def _dodged(ax, k: int, count: int):
     """The data transform of series ``k`` of ``count`` that may coincide,
-    shifted sideways by its own multiple of :data:`DODGE` points (centred):
-    each point is drawn at its data value, beside the others' markers. The
-    drawn data stay the table's (``get_xdata``); only the ink moves."""
-    return offset_copy(ax.transData, fig=ax.figure, x=DODGE * (k - (count - 1) / 2), y=0.0, units="points")
+    shifted sideways by its own multiple of :data:`DODGE` points (centred;
+    a smaller step where ``count`` series would spread wider than
+    :data:`DODGE_SPAN`): each point is drawn at its data value, beside the
+    others' markers. The drawn data stay the table's (``get_xdata``); only
+    the ink moves."""
+    step = min(DODGE, DODGE_SPAN / (count - 1)) if count > 1 else 0.0
+    return offset_copy(ax.transData, fig=ax.figure, x=step * (k - (count - 1) / 2), y=0.0, units="points")
 
 
 def _within_limits(ax, x, y) -> None:
@@ -533,8 +541,13 @@ def dt_vs_beta(
         if scheme != "vv" or n != n_chain:
             continue
         data = frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta")
+        # a dot at each DOE level: the line joins sparse beta levels straight
         ax.plot(
-            data.beta, data.dt_crit, linewidth=0.9, **{**MODEL_STYLE[model], "label": f"{MODEL_STYLE[model]['label']} (VV exact), N={n}"}
+            data.beta,
+            data.dt_crit,
+            linewidth=0.9,
+            **DOE_DOTS,
+            **{**MODEL_STYLE[model], "label": f"{MODEL_STYLE[model]['label']} (VV exact), N={n}"},
         )
         references = data if references is None else references
     _references(ax, references.iloc[0] if references is not None else None, None, hertz_velocity)
@@ -559,6 +572,7 @@ def dt_vs_beta(
                     ref.beta,
                     ref.dt_crit,
                     linewidth=0.9,
+                    **DOE_DOTS,
                     **{**MODEL_STYLE["composite"], "label": f"{MODEL_STYLE['composite']['label']} (VV exact), N={n}"},
                 )
         _references(right, references.iloc[0] if references is not None else data.iloc[0], None, hertz_velocity)
