@@ -885,11 +885,11 @@ def fork_conclusion(fork: pd.DataFrame | None, damping_mass: str) -> str:
     and, where the two verdicts differ, the term that makes them differ."""
     if not _present(fork):
         return ""
-    damped = fork[(fork.beta > 0) & (fork.damping_mass == damping_mass)]
+    damped = fork[fork.beta > 0]
     sentences, verdicts = [], {}
     for model, label in (("fork", "the fork's own bond"), ("guo", "Guo's bond")):
-        getmindt = damped[(damped.model == model) & (damped.formula == "getmindt")]
-        examples = damped[(damped.model == model) & (damped.formula == "examples")]
+        getmindt = _verdict_rows(damped, "getmindt", model, damping_mass)
+        examples = _verdict_rows(damped, "examples", model, damping_mass)
         if not len(getmindt):
             continue
         verdicts[model] = bool(getmindt.safe.all())
@@ -898,10 +898,8 @@ def fork_conclusion(fork: pd.DataFrame | None, damping_mass: str) -> str:
             text += f" and its example decks' step is {_safety_clause(examples)}"
         sentences.append(text + ".")
     if len(set(verdicts.values())) == 2:
-        shares = {
-            model: 100 * (damped[(damped.model == model) & (damped.formula == "getmindt")].binding_mode == "bending").mean()
-            for model in verdicts
-        }
+        bending = {model: _verdict_rows(damped, "getmindt", model, damping_mass).binding_mode == "bending" for model in verdicts}
+        shares = {model: 100 * binds.mean() for model, binds in bending.items()}
         sentences.append(
             "The verdicts differ by one term: Guo's bond gives the shear dashpot its moment, the fork's code applies "
             f"the dashpot's force without it. Bending binds at {shares['guo']:.0f}\\,\\% of these points for Guo's bond "
@@ -1207,7 +1205,7 @@ def fork_table(fork: pd.DataFrame) -> str:
     order = {**{m: i for i, m in enumerate(FORK_MODEL_MACRO)}, **{f: i for i, f in enumerate(FORK_FORMULA_MACRO)}}
     keys = sorted(fork.groupby(["model", "formula", "damping_mass"]).groups, key=lambda k: (order.get(k[0], 9), order.get(k[1], 9), k[2]))
     for model, formula, dm in keys:
-        group = fork[(fork.model == model) & (fork.formula == formula) & (fork.damping_mass == dm)]
+        group = _verdict_rows(fork, formula, model, dm)
         damped, undamped = group[group.beta > 0], group[group.beta == 0]
         rows.append(
             {
