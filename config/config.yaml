@@ -25,6 +25,7 @@ liggghts:
   spheres_per_fiber: 11
   velocities: [1.0, 100.0]  # m/s, impact (closing) speed
   steps: 8000              # after contact, a full-length run; its bias: results/liggghts/detector.csv
-  ke_tolerance: 1.0e-6     # a run fails when KE > (1 + tol) x initial KE
+  ke_tolerance: 1.0e-6     # a run fails when its energy > (1 + tol) x initial KE
+  energy: vibration        # KE less each fiber's rigid motion (total: the study's; docs/liggghts.md)
   shards: 4                # separate Snakemake jobs per damping convention
   bisection: {start: bracketed, tolerance: 2.0e-3}

@@ -240,6 +240,11 @@ properties:
         minimum: 0
         exclusiveMaximum: 1
         default: 1.0e-6
+      energy:
+        description: "the energy a run must keep below (1 + ke_tolerance) x its initial kinetic energy: vibration (the kinetic energy less each fiber's rigid translation and rotation; blind to the spin-up of the fork's bond) or total (ke + rke, the study's criterion; the blind sample always uses it). docs/liggghts.md, 'The energy criterion'"
+        type: string
+        enum: [vibration, total]
+        default: vibration
       shards:
         type: integer
         minimum: 1

@@ -35,6 +35,7 @@ import numpy as np
 from ..physics.bonds import BONDED_FRICTION, BondParameters, GluedBondModel, ImpactContact, bond_parameters
 from ..physics.fiber import Fiber
 from .dump import dump_command
+from .energy import ENERGY_CRITERIA
 
 #: The bond laws a deck can build a fiber with: ``composite`` (Guo's bond as
 #: Debian's LIGGGHTS can compose it: harmonic bond plus glued contact) and
@@ -399,6 +400,7 @@ def run_request(
     chunk_growth: float = 1.0,
     chunk_max: int | None = None,
     dump_every: int = 0,
+    energy: str = "vibration",
 ) -> dict:
     """The worker request of one run of ``case`` at step ``dt`` (s):
     ``steps`` after contact, the energy checked after ``chunk`` steps and
@@ -406,7 +408,11 @@ def run_request(
     (:func:`fiberdt.liggghts.worker.check_steps`; growth 1: every ``chunk``
     steps), the neighbor list checked as :func:`neighbor_check_interval`
     allows, the positions dumped every ``dump_every`` steps (0: none) into
-    the worker's directory (:data:`fiberdt.liggghts.dump.DUMP_FILE`)."""
+    the worker's directory (:data:`fiberdt.liggghts.dump.DUMP_FILE`), judged
+    by the kinetic energy ``energy`` (:data:`fiberdt.liggghts.energy.ENERGY_CRITERIA`;
+    ``vibration`` carries each sphere's mass, moment and fiber)."""
+    if energy not in ENERGY_CRITERIA:
+        raise ValueError(f"unknown energy criterion {energy!r}; known: {', '.join(ENERGY_CRITERIA)}")
     total = case.approach_steps(dt) + steps
     dump = [dump_command(dump_every)] if dump_every else []
     every = neighbor_check_interval(case, dt, total, ke_tolerance)
@@ -419,7 +425,17 @@ def run_request(
         "chunk_growth": chunk_growth,
         "chunk_max": chunk_max,
         "ke_tolerance": ke_tolerance,
+        "energy": energy,
+        **(_spheres(case) if energy == "vibration" else {}),
     }
+
+
+def _spheres(case: Case) -> dict:
+    """Each sphere's mass (kg), moment of inertia (kg m^2) and fiber, in the
+    order of the data file's atom IDs (the order the worker gathers in)."""
+    material = case.fiber.material
+    fibers = [fiber for fiber, *_ in _positions(case)]
+    return {"masses": [material.mass] * len(fibers), "inertias": [material.moment_of_inertia] * len(fibers), "fibers": fibers}
 
 
 def input_script(case: Case, dt: float, steps: int, *, thermo_every: int = 100, dump_every: int = 0) -> str:

@@ -166,7 +166,7 @@ class Experiment:
         that times out is tried once more in a fresh worker."""
         s = self.settings
         steps = s.steps_at(dt) if steps is None else steps
-        request = run_request(case, dt, steps, ke_tolerance=s.ke_tolerance, **self.schedule(case))
+        request = run_request(case, dt, steps, ke_tolerance=s.ke_tolerance, energy=s.energy, **self.schedule(case))
         result = self.worker.run(request)
         if result.verdict == "timeout":
             result = self.worker.run(request)

@@ -118,6 +118,23 @@ def check_steps(steps: int, chunk: int, growth: float = 1.0, largest: int | None
     return checks
 
 
+def _vibration_reader(lmp, request: dict):
+    """A function of no arguments that returns the kinetic energy less each
+    fiber's rigid motion now (:func:`fiberdt.liggghts.energy.vibration_energy`),
+    from the spheres' positions, velocities and spins gathered by atom ID."""
+    import numpy as np
+
+    from .energy import vibration_energy
+
+    mass, inertia, fiber = (np.asarray(request[key], dtype=float) for key in ("masses", "inertias", "fibers"))
+
+    def read() -> float:
+        x, v, omega = (np.asarray(lmp.gather(name), dtype=float) for name in ("x", "v", "omega"))
+        return vibration_energy(x, v, omega, mass, inertia, fiber)
+
+    return read
+
+
 def _run_case(lmp, workdir: Path, request: dict) -> dict:
     start, cpu = time.perf_counter(), time.process_time()
     (workdir / request["data_name"]).write_text(request["data"])
@@ -129,11 +146,15 @@ def _run_case(lmp, workdir: Path, request: dict) -> dict:
     lmp.command("thermo_style custom step")
     lmp.command("thermo 0")
     lmp.command("run 0")
-    energy_of = lmp.scalar_sum("ke", "rke")
-    initial = energy_of()
+    initial = lmp.scalar_sum("ke", "rke")()
+    # the run's criterion (fiberdt.liggghts.energy): the energy that must
+    # stay below the initial kinetic energy (the impact's) times 1 + tolerance
+    vibration = request.get("energy") == "vibration"
+    energy_of = _vibration_reader(lmp, request) if vibration else lmp.scalar_sum("ke", "rke")
+    measured = "vibration energy" if vibration else "kinetic energy"
     limit = initial * (1.0 + request["ke_tolerance"])
     checks = check_steps(int(request["steps"]), int(request["chunk"]), float(request.get("chunk_growth", 1.0)), request.get("chunk_max"))
-    done, peak = 0, initial
+    done, peak = 0, energy_of()  # the criterion's energy at the start (for vibration: none yet)
     verdict, reason = "stable", "stable"
     for number, check in enumerate(checks, start=1):
         lmp.command(f"run {check - done} pre no post no")
@@ -146,7 +167,7 @@ def _run_case(lmp, workdir: Path, request: dict) -> dict:
             break
         peak = max(peak, energy)
         if energy > limit:
-            verdict, reason = "unstable", f"kinetic energy {energy / initial:.6g} x initial at step {done}"
+            verdict, reason = "unstable", f"{measured} {energy / initial:.6g} x initial kinetic energy at step {done}"
             break
     return {
         "verdict": verdict,

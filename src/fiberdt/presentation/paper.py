@@ -371,6 +371,13 @@ def binding_betas_phrase(betas: list[float], binding: list[float]) -> str:
     return f"at {len(binding)} of {len(betas)} $\\beta$ levels, from {binding[0]:.4g} to {binding[-1]:.4g}"
 
 
+#: The energy a LIGGGHTS run is judged by, as the paper names it.
+ENERGY_CRITERION_TEXT = {
+    "vibration": "the kinetic energy less each fiber's rigid translation and rotation (its vibration)",
+    "total": "the total kinetic energy",
+}
+
+
 def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
     lig = data.study.liggghts
     bisection = lig.bisection
@@ -411,6 +418,7 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
         _macro("LiggghtsGeometries", _list([g.replace("_", "-") for g in lig.geometries], "{}")),
         _macro("LiggghtsSteps", bisection.steps),
         _macro("LiggghtsKeTolerance", f"{bisection.ke_tolerance:g}"),
+        _macro("LiggghtsEnergyCriterion", ENERGY_CRITERION_TEXT[bisection.energy]),
         _macro("LiggghtsTolerance", f"{bisection.tolerance:g}"),
         _macro("LiggghtsTolerancePercent", f"{100 * bisection.tolerance:g}"),
         _macro("LiggghtsBracket", f"{bisection.bracket:g}"),

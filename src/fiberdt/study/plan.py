@@ -263,6 +263,7 @@ class Study:
                 chunk_max=lig["chunk_max"],
                 run_length=bis["run_length"],
                 decaying_steps=bis["decaying_steps"],
+                energy=lig["energy"],
             ),
             shards=lig["shards"],
             timeout=lig["timeout"],
@@ -691,7 +692,8 @@ class Study:
 
     def _params_liggghts_blind(self) -> dict:
         return {
-            **self._liggghts_run(replace(self.liggghts.bisection, start="blind")),
+            # the study's own procedure: its blind first guess and its criterion (total kinetic energy)
+            **self._liggghts_run(replace(self.liggghts.bisection, start="blind", energy="total")),
             "points": self.blind_points(),
             "damping_masses": list(self.damping_masses),
         }

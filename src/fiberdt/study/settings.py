@@ -17,6 +17,10 @@ from ..physics.material import Material
 #: or ``model`` (shorter where the model says every mode decays, the result
 #: still the full-length one: docs/liggghts.md, "Run lengths").
 RUN_LENGTHS = ("full", "model")
+#: The energy a run is judged by: ``vibration`` (the kinetic energy less each
+#: fiber's rigid motion) or ``total`` (the study's; docs/liggghts.md, "The
+#: energy criterion"; computed by :mod:`fiberdt.liggghts.energy`).
+ENERGY_CRITERIA = ("vibration", "total")
 
 
 @dataclass(frozen=True)
@@ -24,9 +28,10 @@ class BisectionSettings:
     """How one DOE point is bisected: steps (or simulated time, s) after
     contact per run, the energy checks (after ``chunk`` steps, then chunks
     growing by ``chunk_growth`` up to ``chunk_max`` steps), the KE
-    tolerance, the bisection's start, bracket and tolerance, and the run
-    lengths (``run_length``; ``decaying_steps`` after contact for a run
-    the model says decays)."""
+    tolerance and the energy it bounds (``energy``:
+    :data:`fiberdt.liggghts.energy.ENERGY_CRITERIA`), the bisection's start,
+    bracket and tolerance, and the run lengths (``run_length``;
+    ``decaying_steps`` after contact for a run the model says decays)."""
 
     steps: int = 4000
     time: float | None = None
@@ -41,10 +46,13 @@ class BisectionSettings:
     chunk_max: int | None = None
     run_length: str = "full"
     decaying_steps: int = 500
+    energy: str = "vibration"
 
     def __post_init__(self) -> None:
         if self.run_length not in RUN_LENGTHS:
             raise ValueError(f"unknown run length {self.run_length!r}; known: {', '.join(RUN_LENGTHS)}")
+        if self.energy not in ENERGY_CRITERIA:
+            raise ValueError(f"unknown energy criterion {self.energy!r}; known: {', '.join(ENERGY_CRITERIA)}")
 
     def as_params(self) -> dict:
         """The settings as plain values (``BisectionSettings(**params)`` rebuilds them)."""

@@ -1,0 +1,118 @@
+"""The energy a LIGGGHTS run is judged by (fiberdt.liggghts.energy): the
+kinetic energy less each fiber's rigid motion, against hand-built motions,
+and on a real run of the fork's bond, whose spin-up the total criterion
+took for an instability."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fiberdt.liggghts.energy import kinetic_energy, rigid_energy, vibration_energy
+
+
+def fiber(n=11, spacing=2e-3, mass=4e-6, inertia=1.6e-12, offset=(0.0, 0.0, 0.0), axis=(1.0, 0.0, 0.0)):
+    axis = np.asarray(axis) / np.linalg.norm(axis)
+    x = np.asarray(offset) + np.outer(np.arange(n) * spacing, axis)
+    return x, np.full(n, mass), np.full(n, inertia)
+
+
+def test_a_rigidly_moving_pair_of_fibers_has_no_vibration_energy():
+    """Translation plus rotation about any axis (spheres spinning with the
+    fiber): all of the kinetic energy is rigid."""
+    xa, m, j = fiber()
+    xb, _, _ = fiber(offset=(0.03, 0.01, 0.0), axis=(1.0, 1.0, 0.3))
+    x = np.vstack([xa, xb])
+    mass, inertia, label = np.concatenate([m, m]), np.concatenate([j, j]), np.repeat([1, 2], len(m))
+    rng = np.random.default_rng(3)
+    v, omega = np.zeros_like(x), np.zeros_like(x)
+    for k in (1, 2):
+        mine = label == k
+        spin, drift = rng.normal(size=3) * 1e3, rng.normal(size=3)
+        centre = x[mine].mean(axis=0)
+        v[mine] = drift + np.cross(spin, x[mine] - centre)
+        omega[mine] = spin
+    total = kinetic_energy(v, omega, mass, inertia)
+    assert total > 0
+    assert rigid_energy(x, v, omega, mass, inertia, label) == pytest.approx(total, rel=1e-12)
+    assert abs(vibration_energy(x, v, omega, mass, inertia, label)) < 1e-12 * total
+
+
+def test_a_mode_without_momentum_is_all_vibration():
+    """The highest axial mode (alternating, zero net momentum, no moment) and
+    a bending shape orthogonal to rigid translation and rotation."""
+    x, m, j = fiber()
+    n = len(m)
+    v = np.zeros_like(x)
+    v[:, 0] = (-1.0) ** np.arange(n) - np.mean((-1.0) ** np.arange(n))
+    s = np.arange(n) - (n - 1) / 2
+    bend = s**2 - np.mean(s**2)
+    bend -= s * (s @ bend) / (s @ s)
+    v[:, 1] = bend
+    omega = np.zeros_like(x)
+    label = np.ones(n, dtype=int)
+    total = kinetic_energy(v, omega, m, j)
+    assert vibration_energy(x, v, omega, m, j, label) == pytest.approx(total, rel=1e-12)
+
+
+def test_the_rigid_part_is_the_energy_of_the_fibers_angular_momentum():
+    """Hand-worked: two point-like spheres 2a apart turning about their
+    middle at w, each spinning at s about the same axis: L = (2 m a^2 + 2 J)
+    w-equivalent; the rigid energy L^2 / (2 I) with I = 2 m a^2 + 2 J."""
+    a, m, j, w, s = 1e-3, 2e-6, 3e-13, 40.0, 25.0
+    x = np.array([[-a, 0.0, 0.0], [a, 0.0, 0.0]])
+    v = np.array([[0.0, -w * a, 0.0], [0.0, w * a, 0.0]])
+    omega = np.array([[0.0, 0.0, s], [0.0, 0.0, s]])
+    mass, inertia = np.array([m, m]), np.array([j, j])
+    momentum = 2 * m * a * a * w + 2 * j * s
+    expected = momentum**2 / (2 * (2 * m * a * a + 2 * j))
+    assert rigid_energy(x, v, omega, mass, inertia, np.array([1, 1])) == pytest.approx(expected, rel=1e-12)
+
+
+@pytest.fixture(scope="module")
+def fork_oblique(tmp_path_factory):
+    """The default study's oblique collision with the fork's bond at
+    beta 157 (E 5.5 GPa, effective mass, 100 m/s), a worker on the library
+    built from source, and the fork's 3D step of that fiber."""
+    from liggghts_library import required_built_library
+
+    from fiberdt.liggghts.deck import Case
+    from fiberdt.liggghts.experiments import predicted_step
+    from fiberdt.liggghts.worker import Worker
+    from fiberdt.study.config import load_study
+    from fiberdt.symbolic.derivation import derived_maps
+
+    path = required_built_library()
+    repo = Path(__file__).resolve().parents[1]
+    study = load_study(repo / "config" / "config.yaml", repo)
+    setup = replace(study.liggghts.setup, bond="fork")
+    fiber = setup.fiber(study.material, 5.5e9, 1100.0 / 7.0, "effective")
+    case = Case.of(setup, fiber, 100.0, "oblique")
+    dt = predicted_step(derived_maps("vv"), fiber, ("axial", "bending", "twist"), bond="fork")[0]
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("FIBERDT_LIGGGHTS_LIBRARY", path)
+        with Worker(tmp_path_factory.mktemp("worker")) as worker:
+            yield worker, case, dt
+
+
+@pytest.mark.liggghts
+@pytest.mark.slow
+def test_the_fork_fibers_spin_up_fails_the_total_criterion_not_the_vibration_one(fork_oblique):
+    """After an oblique collision the fork's fibers spin up: their total
+    kinetic energy passes the impact's some 11 us after contact at any step,
+    so a run of 8000 steps at 0.9 x the fork's exact step fails by the total
+    criterion; the vibration energy stays below and fails only above the
+    step, where the highest mode grows."""
+    from fiberdt.liggghts.deck import run_request
+
+    worker, case, dt = fork_oblique
+    request = {"chunk": 20, "ke_tolerance": 1e-6, "chunk_growth": 1.1, "chunk_max": 1000}
+    total = worker.run(run_request(case, 0.9 * dt, 8000, energy="total", **request))
+    vibration = worker.run(run_request(case, 0.9 * dt, 8000, energy="vibration", **request))
+    above = worker.run(run_request(case, 1.05 * dt, 8000, energy="vibration", **request))
+    assert total.verdict == "unstable" and "kinetic energy" in total.reason, total
+    assert vibration.verdict == "stable" and vibration.max_energy_ratio < 0.1, vibration
+    assert above.verdict == "unstable" and "vibration energy" in above.reason, above
