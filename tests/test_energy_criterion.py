@@ -116,3 +116,20 @@ def test_the_fork_fibers_spin_up_fails_the_total_criterion_not_the_vibration_one
     assert total.verdict == "unstable" and "kinetic energy" in total.reason, total
     assert vibration.verdict == "stable" and vibration.max_energy_ratio < 0.1, vibration
     assert above.verdict == "unstable" and "vibration energy" in above.reason, above
+
+
+def test_the_worker_meter_is_the_general_function():
+    """VibrationMeter (the worker's per-check reader) against vibration_energy
+    on random states of two fibers."""
+    from fiberdt.liggghts.energy import VibrationMeter
+
+    xa, m, j = fiber()
+    xb, _, _ = fiber(offset=(0.03, 0.01, 0.0), axis=(1.0, 1.0, 0.3))
+    x = np.vstack([xa, xb])
+    mass, inertia, label = np.concatenate([m, m * 1.5]), np.concatenate([j, j * 2.0]), np.repeat([1, 2], len(m))
+    meter = VibrationMeter(mass, inertia, label)
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        v, omega = rng.normal(size=x.shape), rng.normal(size=x.shape) * 1e3
+        expected = vibration_energy(x, v, omega, mass, inertia, label)
+        assert meter(x, v, omega) == pytest.approx(expected, rel=1e-10)

@@ -140,6 +140,24 @@ class Liggghts:
         self._lib.lammps_gather_atoms(self._handle, name.encode(), 1, count, values)
         return [list(values[count * i : count * (i + 1)]) for i in range(natoms)]
 
+    def gatherer(self, name: str, count: int = 3):
+        """A function of no arguments that gathers the per-atom values
+        ``name`` (as :meth:`gather`) into one buffer it reuses and returns it
+        as an ``(atoms, count)`` numpy view: a read per energy check without
+        building Python lists (the buffer is overwritten by the next call)."""
+        import numpy as np
+
+        natoms = self._lib.lammps_get_natoms(self._handle)
+        values = (ctypes.c_double * (count * natoms))()
+        view = np.frombuffer(values, dtype=float).reshape(natoms, count)
+        gather, handle, key = self._lib.lammps_gather_atoms, self._handle, name.encode()
+
+        def read():
+            gather(handle, key, 1, count, values)
+            return view
+
+        return read
+
     def scalar_sum(self, *compute_ids: str):
         """A function of no arguments that returns the sum of the global
         scalars of ``compute_ids`` now: the ids encoded and the C call bound

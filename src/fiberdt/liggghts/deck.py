@@ -34,8 +34,8 @@ import numpy as np
 
 from ..physics.bonds import BONDED_FRICTION, BondParameters, GluedBondModel, ImpactContact, bond_parameters
 from ..physics.fiber import Fiber
+from ..study.settings import ENERGY_CRITERIA
 from .dump import dump_command
-from .energy import ENERGY_CRITERIA
 
 #: The bond laws a deck can build a fiber with: ``composite`` (Guo's bond as
 #: Debian's LIGGGHTS can compose it: harmonic bond plus glued contact) and
@@ -409,7 +409,7 @@ def run_request(
     steps), the neighbor list checked as :func:`neighbor_check_interval`
     allows, the positions dumped every ``dump_every`` steps (0: none) into
     the worker's directory (:data:`fiberdt.liggghts.dump.DUMP_FILE`), judged
-    by the kinetic energy ``energy`` (:data:`fiberdt.liggghts.energy.ENERGY_CRITERIA`;
+    by the kinetic energy ``energy`` (:data:`fiberdt.study.settings.ENERGY_CRITERIA`;
     ``vibration`` carries each sphere's mass, moment and fiber)."""
     if energy not in ENERGY_CRITERIA:
         raise ValueError(f"unknown energy criterion {energy!r}; known: {', '.join(ENERGY_CRITERIA)}")

@@ -3,7 +3,7 @@ criterion").
 
 A run is unstable when an energy grows past ``(1 + ke_tolerance)`` times
 the kinetic energy the run starts with (the impact's, or the chain's
-perturbation). Two criteria (:data:`ENERGY_CRITERIA`):
+perturbation). Two criteria (:data:`fiberdt.study.settings.ENERGY_CRITERIA`):
 
 ``total``
     the whole kinetic energy, translational and rotational (LIGGGHTS'
@@ -26,16 +26,13 @@ so the total criterion's "critical step" is that ratio, not a stability
 boundary. The vibration criterion is blind to the spin and finds the
 boundary the eigen model predicts. For bonds that conserve angular
 momentum the rigid part does not grow: the two criteria differ only by
-when a growing mode passes the threshold.
+when a growing mode passes the threshold. (The names of the criteria:
+:data:`fiberdt.study.settings.ENERGY_CRITERIA`.)
 """
 
 from __future__ import annotations
 
 import numpy as np
-
-from ..study.settings import ENERGY_CRITERIA
-
-__all__ = ["ENERGY_CRITERIA", "kinetic_energy", "rigid_energy", "vibration_energy"]
 
 
 def kinetic_energy(velocity: np.ndarray, omega: np.ndarray, mass: np.ndarray, inertia: np.ndarray) -> float:
@@ -75,3 +72,72 @@ def vibration_energy(
     fibers that translate and turn as rigid bodies, all of it for a mode with
     neither momentum nor angular momentum."""
     return kinetic_energy(velocity, omega, mass, inertia) - rigid_energy(position, velocity, omega, mass, inertia, fiber)
+
+
+class VibrationMeter:
+    """:func:`vibration_energy` of fixed spheres (masses, moments, fibers
+    given once), for a check every few hundred steps. One pass of plain
+    float sums per fiber (mass-weighted moments of x and v about the
+    origin, shifted to the centre of mass afterwards) and a 3 x 3 solve by
+    cofactors: on 22 spheres numpy's per-call overhead made the general
+    function cost half a millisecond a check, a third of a run."""
+
+    def __init__(self, mass, inertia, fiber) -> None:
+        mass, inertia, fiber = list(map(float, mass)), list(map(float, inertia)), list(fiber)
+        self.groups = [
+            [(k, mass[k], inertia[k]) for k in range(len(fiber)) if fiber[k] == label] for label in sorted(set(fiber), key=fiber.index)
+        ]
+
+    def __call__(self, position: np.ndarray, velocity: np.ndarray, omega: np.ndarray) -> float:
+        """The vibration energy (J) of the spheres at ``position`` moving at
+        ``velocity`` and ``omega`` (rows in atom-ID order)."""
+        x_all, v_all, w_all = position.tolist(), velocity.tolist(), omega.tolist()
+        vibration = 0.0
+        for group in self.groups:
+            big_m = kinetic = sj = 0.0
+            mx = [0.0, 0.0, 0.0]
+            mv = [0.0, 0.0, 0.0]
+            angular = [0.0, 0.0, 0.0]  # sum m x cross v + J w, about the origin
+            second = [0.0] * 6  # sum m x_a x_b: xx, yy, zz, xy, xz, yz
+            for k, m, j in group:
+                x0, x1, x2 = x_all[k]
+                v0, v1, v2 = v_all[k]
+                w0, w1, w2 = w_all[k]
+                big_m += m
+                sj += j
+                kinetic += m * (v0 * v0 + v1 * v1 + v2 * v2) + j * (w0 * w0 + w1 * w1 + w2 * w2)
+                mx[0] += m * x0
+                mx[1] += m * x1
+                mx[2] += m * x2
+                mv[0] += m * v0
+                mv[1] += m * v1
+                mv[2] += m * v2
+                angular[0] += m * (x1 * v2 - x2 * v1) + j * w0
+                angular[1] += m * (x2 * v0 - x0 * v2) + j * w1
+                angular[2] += m * (x0 * v1 - x1 * v0) + j * w2
+                second[0] += m * x0 * x0
+                second[1] += m * x1 * x1
+                second[2] += m * x2 * x2
+                second[3] += m * x0 * x1
+                second[4] += m * x0 * x2
+                second[5] += m * x1 * x2
+            c = [q / big_m for q in mx]
+            d = [q / big_m for q in mv]
+            # about the centre of mass: L_c = L_0 - M c x V; S_c = S_0 - M c c^T
+            lx = angular[0] - big_m * (c[1] * d[2] - c[2] * d[1])
+            ly = angular[1] - big_m * (c[2] * d[0] - c[0] * d[2])
+            lz = angular[2] - big_m * (c[0] * d[1] - c[1] * d[0])
+            sxx, syy, szz = (second[a] - big_m * c[a] * c[a] for a in range(3))
+            sxy, sxz, syz = second[3] - big_m * c[0] * c[1], second[4] - big_m * c[0] * c[2], second[5] - big_m * c[1] * c[2]
+            trace = sxx + syy + szz + sj
+            a, b, e = trace - sxx, trace - syy, trace - szz  # the inertia tensor: trace 1 - S + sum J 1
+            f, g, h = -sxy, -sxz, -syz  # off-diagonal (xy, xz, yz)
+            # L^T I^-1 L by cofactors of the symmetric [[a f g] [f b h] [g h e]]
+            c00, c11, c22 = b * e - h * h, a * e - g * g, a * b - f * f
+            c01, c02, c12 = g * h - f * e, f * h - b * g, f * g - a * h
+            determinant = a * c00 + f * c01 + g * c02
+            quadratic = (
+                c00 * lx * lx + c11 * ly * ly + c22 * lz * lz + 2.0 * (c01 * lx * ly + c02 * lx * lz + c12 * ly * lz)
+            ) / determinant
+            vibration += 0.5 * (kinetic - big_m * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - quadratic)
+        return vibration

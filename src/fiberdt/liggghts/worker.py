@@ -122,15 +122,13 @@ def _vibration_reader(lmp, request: dict):
     """A function of no arguments that returns the kinetic energy less each
     fiber's rigid motion now (:func:`fiberdt.liggghts.energy.vibration_energy`),
     from the spheres' positions, velocities and spins gathered by atom ID."""
-    import numpy as np
+    from .energy import VibrationMeter
 
-    from .energy import vibration_energy
-
-    mass, inertia, fiber = (np.asarray(request[key], dtype=float) for key in ("masses", "inertias", "fibers"))
+    meter = VibrationMeter(request["masses"], request["inertias"], request["fibers"])
+    position, velocity, omega = (lmp.gatherer(name) for name in ("x", "v", "omega"))
 
     def read() -> float:
-        x, v, omega = (np.asarray(lmp.gather(name), dtype=float) for name in ("x", "v", "omega"))
-        return vibration_energy(x, v, omega, mass, inertia, fiber)
+        return meter(position(), velocity(), omega())
 
     return read
 

@@ -29,7 +29,7 @@ class BisectionSettings:
     contact per run, the energy checks (after ``chunk`` steps, then chunks
     growing by ``chunk_growth`` up to ``chunk_max`` steps), the KE
     tolerance and the energy it bounds (``energy``:
-    :data:`fiberdt.liggghts.energy.ENERGY_CRITERIA`), the bisection's start,
+    :data:`ENERGY_CRITERIA`, computed by :mod:`fiberdt.liggghts.energy`), the bisection's start,
     bracket and tolerance, and the run lengths (``run_length``;
     ``decaying_steps`` after contact for a run the model says decays)."""
 
