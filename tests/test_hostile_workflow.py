@@ -103,12 +103,14 @@ def test_a_fit_below_the_identifiable_level_is_marked_and_printed_as_such():
 
     both = pd.concat([tiny.assign(n_particles=5), wide.assign(n_particles=500)], ignore_index=True)
     wrong = [f"{a:.4f}" for a in tiny.alpha]
+    worst = [f"{r:+.2%}".replace("%", "\\%") for r in tiny.worst_unsafe_residual]
     for text in (
         to_latex(alpha_cells(both), ALPHA_FORMATS),
         to_markdown(alpha_cells(both), ALPHA_FORMATS),
-        paper_alpha_table(both, "eigen", "full"),
+        paper_alpha_table(both, "eigen", "full"),  # "n.i." (its caption says it: the 3D table fits the width)
     ):
-        assert "not identifiable" in text and not any(w in text for w in wrong), text
+        assert ("not identifiable" in text or " n.i. " in text) and not any(w in text for w in wrong), text
+        assert not any(w in text for w in worst), text  # nor the worst residual of a fit that means nothing
         assert f"{float(wide.alpha.iloc[0]):.4f}" in text
     published = pd.DataFrame(
         [

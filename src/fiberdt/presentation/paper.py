@@ -1137,7 +1137,7 @@ def alpha_table(
         .assign(n_particles=rows.n_particles.map(particle_count_label))
         # short fit names (the captions say them): with three bond models the
         # 3D table ran 6 pt past the text width
-        .replace({"fit": FIT_ABBREVIATIONS})
+        .replace({"fit": FIT_ABBREVIATIONS, "alpha": {NOT_IDENTIFIABLE: "n.i."}})
         .rename(
             columns={
                 "n_particles": "N",

@@ -26,13 +26,15 @@ ALPHA_FORMATS = {
 def alpha_cells(table: pd.DataFrame) -> pd.DataFrame:
     """An alpha table as printed: where the design cannot identify alpha
     (column ``identifiable``), "not identifiable" in place of alpha and no
-    error bars (the CSV keeps the numbers and the flag)."""
+    error bars nor worst residual of the fitted step (the CSV keeps the
+    numbers and the flag)."""
     if "identifiable" not in table:
         return table
     shown = table.astype({"alpha": object})
     unidentified = ~table.identifiable.astype(bool)
     shown.loc[unidentified, "alpha"] = NOT_IDENTIFIABLE
-    shown.loc[unidentified, ["se", "ci_low", "ci_high"]] = np.nan
+    blank = [c for c in ("se", "ci_low", "ci_high", "worst_unsafe_residual") if c in shown]
+    shown.loc[unidentified, blank] = np.nan
     return shown
 
 
