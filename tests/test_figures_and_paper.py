@@ -931,14 +931,18 @@ def test_the_wide_tables_are_split_or_wrapped_to_fit_at_8pt():
 
     row = {"method": "liggghts", "system": "x", "n_particles": 11, "published_alpha": 2.93, "damping_mass": "full"}
     row |= {"reference_step": "dt_guo", "convention_source": "inferred", "published_convention": True}
-    row |= {
-        f"alpha_{c}": 3.0
-        for c in ("axial", "fiber3d_guo", "fiber3d_composite", "liggghts_head_on", "liggghts_crosswise", "liggghts_oblique")
-    }
-    tex = published_table(pd.DataFrame([row, row | {"method": "eigen", "alpha_liggghts_head_on": np.nan}]))
+    row |= {f"alpha_{c}": 3.0 for c in ("axial", "fiber3d_guo", "fiber3d_composite")}
+    measured = {f"alpha_liggghts_{b}{g}": v for b, v in (("", 2.5), ("fork_", 2.75)) for g in ("head_on", "crosswise", "oblique")}
+    eigen = row | {"method": "eigen"} | dict.fromkeys(measured, np.nan)
+    tex = published_table(pd.DataFrame([row | measured, eigen]))
     inner = re.findall(r"\\begin\{tabular\}\{([a-z]+)\}", tex)
-    assert inner == ["lrrlllrrr", "lrrlllrrr"]
-    assert tex.count("L.crosswise") == 1 and tex.count("3D guo") == 1
+    # the measurements: a row per bond and convention, a column per geometry (12 columns had made it 626 pt wide)
+    assert inner == ["lrrlllrrr", "llllrrr"]
+    assert tex.count("3D guo") == 1 and tex.count("crosswise") == 1
+    lines = [line for line in tex.splitlines() if line.startswith(("composite bond", "fork's bond"))]
+    cells = [c.strip() for c in lines[0].removesuffix("\\\\").split("&")]
+    assert cells == ["composite bond", "full", "dt\\_Guo", "inferred", "2.500", "2.500", "2.500"]
+    assert lines[1].startswith("fork's bond") and lines[1].count("2.750") == 3 and len(lines) == 2
     costs = pd.DataFrame(
         [
             {"method": "eigen, modal solver", "detail": "a long description " * 4, "points": 10, "clock": "CPU"}

@@ -1174,15 +1174,39 @@ def published_table(reconciliation: pd.DataFrame) -> str:
     names |= {c: c.removeprefix("alpha_").replace("liggghts_", "L.").replace("fiber3d_", "3D ") for c in columns}
     formats = {names[c]: "{:.3f}" for c in columns} | {"published": "{:g}"}
     frame = frame.rename(columns=names)
-    # split in two (models; LIGGGHTS geometries) so that each fits the text width at 8 pt
+    # split (models; then the LIGGGHTS measurements, one row per bond and
+    # convention, a column per geometry) so that each fits the text width at 8 pt
     key = ["method", "N", "published", "damping mass", "reference", "its conv."]
     models = [names[c] for c in columns if not c.startswith("alpha_liggghts_")]
-    geometries = [names[c] for c in columns if c.startswith("alpha_liggghts_")]
     parts = [to_latex(frame[key + models], formats)]
-    measured = frame[frame[geometries].notna().any(axis=1)] if geometries else frame.iloc[:0]
+    measured = _measured_by_bond(frame, [c for c in columns if c.startswith("alpha_liggghts_")], names)
     if len(measured):
-        parts.append(to_latex(measured[key + geometries], formats))
+        parts.append(to_latex(measured, {g.replace("_", "-"): "{:.3f}" for g in GEOMETRY_MACRO}))
     return stacked_tabulars(parts)
+
+
+def _measured_by_bond(frame: pd.DataFrame, columns: list[str], names: dict[str, str]) -> pd.DataFrame:
+    """The LIGGGHTS columns of the reconciliation (``alpha_liggghts_<geometry>``
+    of the composite bond, ``alpha_liggghts_<bond>_<geometry>`` of the
+    others) as one row per bond and convention of the rows that have them,
+    a column per geometry (method, N and published value are the caption's)."""
+    bonds = [b for b in BOND_MACRO if b != "composite"]
+    records = []
+    for bond in BOND_MACRO:
+        mine = {}
+        for column in columns:
+            rest = column.removeprefix("alpha_liggghts_")
+            owner = next((b for b in bonds if rest.startswith(b + "_")), "composite")
+            if owner == bond:
+                mine[rest.removeprefix(bond + "_") if owner != "composite" else rest] = names[column]
+        if not mine:
+            continue
+        for _, row in frame[frame[list(mine.values())].notna().any(axis=1)].iterrows():
+            record = {"bond": BOND_HEADERS[bond], "damping mass": row["damping mass"], "reference": row["reference"]}
+            record |= {"its conv.": row["its conv."]}
+            record |= {geometry.replace("_", "-"): row[label] for geometry, label in mine.items()}
+            records.append(record)
+    return pd.DataFrame(records)
 
 
 def stacked_tabulars(parts: list[str]) -> str:
