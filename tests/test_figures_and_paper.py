@@ -1059,8 +1059,9 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
 
 
 def test_the_decks_table_is_its_rows_under_both_bonds():
-    """fork_examples.tex: one line per judged deck with its ratio, verdict and
-    binding family under the fork's bond and under Guo's, from the table."""
+    """fork_examples.tex: one line per judged deck with its ratio (above 1:
+    unsafe) and binding family under the fork's bond and under Guo's, from
+    the table."""
     from fiberdt.presentation.paper import fork_examples_table
 
     decks = pd.DataFrame(
@@ -1073,11 +1074,11 @@ def test_the_decks_table_is_its_rows_under_both_bonds():
     )
     tex = fork_examples_table(decks)
     header = next(line for line in tex.splitlines() if line.startswith("deck"))
-    assert "Guo: safe" in header and "Guo: binds" in header
+    assert "Guo ratio" in header and "Guo binds" in header
     body = [line for line in tex.splitlines() if line.startswith(("beam", "drum"))]
     assert len(body) == 1
     cells = [c.strip() for c in body[0].removesuffix("\\\\").split("&")]
-    assert cells[1:3] == ["54", "one clamped"] and cells[6:] == ["0.907", "yes", "axial", "1.408", "no", "bending"]
+    assert cells[1:3] == ["54", "one clamped"] and cells[5:] == ["0.907", "axial", "1.408", "bending"]
 
 
 def test_each_candidate_convention_is_read_with_its_fits_r2(repo):

@@ -981,16 +981,15 @@ def fork_examples_table(table: pd.DataFrame) -> str:
             "ends": judged.ends.map({"clamped_one": "one clamped", "clamped_both": "both clamped"}).fillna(judged.ends),
             "beta": judged.beta,
             "dt (s)": judged.dt_script,
-            "exact (s)": judged.dt_exact,
-            "dt/exact": judged.script_over_exact,
-            "safe": judged.safe.map({True: "yes", False: "no"}),
+            # the exact steps are dt over these ratios, and a ratio above 1 is
+            # unsafe (results/tables/fork_examples.csv has both, and safe, safe_guo)
+            "ratio": judged.script_over_exact,
             "binds": judged.binding_mode,
-            "Guo: dt/exact": judged.script_over_guo,
-            "Guo: safe": judged.safe_guo.map({True: "yes", False: "no"}),
-            "Guo: binds": judged.binding_mode_guo,
+            "Guo ratio": judged.script_over_guo,
+            "Guo binds": judged.binding_mode_guo,
         }
     )
-    formats = {"beta": "{:g}", "dt (s)": "{:.2e}", "exact (s)": "{:.2e}", "dt/exact": "{:.3f}", "Guo: dt/exact": "{:.3f}"}
+    formats = {"beta": "{:g}", "dt (s)": "{:.2e}", "ratio": "{:.3f}", "Guo ratio": "{:.3f}"}
     return to_latex(frame, formats)
 
 
