@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from dataclasses import replace
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -409,13 +410,23 @@ def test_paper_states_the_detector_bias_of_the_table():
     )
     macros = macros_of(numbers(data))
     assert macros["DetectorBiasDefault"] == "+0.25"
-    assert macros["DetectorDefaultVerdict"] == "not below"
-    assert macros["DetectorEnough"] == "from 16000 steps on"
+    assert macros["DetectorDefaultVerdict"] == "0 of 6 cases lie below"
+    assert macros["DetectorEnough"] == "the bias of every case stays below that tolerance from 16000 steps on"
     assert macros["DetectorWorst"] == "the chain at $\\beta = 2$"
     assert macros["DetectorStepsLongest"] == "32000"
     assert macros["DetectorLongestOverPredicted"] == "-0.10"
     assert macros["DetectorTolerancePercent"] == "0.02"
     assert "decays runs 500 steps" in macros["LiggghtsRunLengths"]
+    # one case above the tolerance up to the longest runs: counted, and named with its bias just short of them
+    table = detector_table({1000: 0.01, 8000: 0.001, 16000: 0.0005, 32000: 0.0})
+    late = (table.case == "oblique collision") & (table.beta == 50.0)
+    table.loc[late & (table.steps == 8000), "bias"] = 0.0046
+    table.loc[late & (table.steps == 16000), "bias"] = 0.003
+    macros = macros_of(numbers(replace(data, detector=table)))
+    assert macros["DetectorDefaultVerdict"] == "5 of 6 cases lie below"
+    assert macros["DetectorWorst"] == "the oblique collision at $\\beta = 50$"
+    assert macros["DetectorEnough"].startswith("the bias of the oblique collision at $\\beta = 50$ stays above it")
+    assert "(+0.30\\,\\% at 16000 steps)" in macros["DetectorEnough"]
 
 
 def test_coinciding_liggghts_geometries_stay_visible():
@@ -1150,3 +1161,20 @@ def test_a_published_value_without_its_n_gets_no_verdict():
         [{"method": "liggghts", "published_alpha": 2.93, "n_particles": 11, "damping_mass": "full", "reference_step": "dt_guo"}]
     ).assign(alpha_liggghts_head_on=math.nan)
     assert liggghts_reproduction(rows) == "No LIGGGHTS fiber of this study has the published value's 11 spheres"
+
+
+def test_the_euler_conclusion_follows_each_bond_models_tables():
+    """Euler equals Verlet on Guo's bond but not on the fork's (whose Euler
+    step falls with bending binding): the conclusion says each from its rows,
+    not 'Euler gives the same step' for every fiber."""
+    from fiberdt.presentation.paper import euler_conclusion
+
+    betas = [0.0, 10.0, 100.0]
+    vv = pd.DataFrame({"youngs_modulus": 1e9, "beta": betas, "dt_crit": [1e-6, 1e-8, 1e-9], "binding_mode": "bending"})
+    guo = vv.assign(dt_crit=vv.dt_crit * 1.0003)
+    fork = vv.assign(dt_crit=[0.0, 2e-10, 1e-9], binding_mode=["axial", "bending", "axial"])
+    tables = {("guo", "vv", 500): vv, ("guo", "euler", 500): guo, ("fork", "vv", 500): vv, ("fork", "euler", 500): fork}
+    text = euler_conclusion(tables, 500)
+    assert text.startswith("On the 3D fibers of Guo's bond at $N = 500$ damped Euler's step is 1.0003 times exact Verlet's")
+    assert "with the fork's bond Euler's step falls to 0.02 times Verlet's at $N = 500$ (bending binds it at 1 of 2 damped points" in text
+    assert euler_conclusion({("guo", "vv", 500): vv}, 500) == ""

@@ -323,7 +323,43 @@ def _fiber3d_macros(data: PaperData, dm: str) -> list[str]:
     ]
     for model, macro in MODEL_MACRO.items():
         lines += _fiber3d_model_macros(data.fiber3d.get((model, "vv", largest)), data.sweeps.get(model), macro)
+    lines.append(_macro("EulerConclusion", euler_conclusion(data.fiber3d, largest)))
     return lines
+
+
+def euler_conclusion(fiber3d: Mapping[tuple[str, str, int], pd.DataFrame], n: int) -> str:
+    """Whether damped Euler's step is exact Verlet's on the 3D fibers at ``n``
+    (beta > 0), per bond model, from their DOE tables: the models where the
+    two agree to 1 % at every point, and each other model with its smallest
+    ratio and where bending binds for Euler. Empty without Euler tables."""
+    same, differ = [], []
+    for model in MODEL_MACRO:
+        euler, vv = fiber3d.get((model, "euler", n)), fiber3d.get((model, "vv", n))
+        if not (_present(euler) and _present(vv)):
+            continue
+        both = euler.merge(vv, on=["youngs_modulus", "beta"], suffixes=("_euler", "_vv"))
+        damped = both[both.beta > 0]
+        ratio = damped.dt_crit_euler / damped.dt_crit_vv
+        if ratio.min() >= 0.99:
+            same.append((model, ratio))
+        else:
+            bending = int((damped.binding_mode_euler == "bending").sum())
+            differ.append(
+                f"with {_model_label(model)} Euler's step falls to {ratio.min():.3g} times Verlet's at $N = {n}$ "
+                f"(bending binds it at {bending} of {len(damped)} damped points, its long waves hardly damped)"
+            )
+    if not same and not differ:
+        return ""
+    parts = []
+    if same:
+        low = min(float(r.min()) for _, r in same)
+        high = max(float(r.max()) for _, r in same)
+        parts.append(
+            f"On the 3D fibers of {_list([_model_label(m) for m, _ in same], '{}')} at $N = {n}$ damped Euler's step is "
+            f"{value_range([low, high], '{:.4f}')} times exact Verlet's at every $\\beta > 0$"
+        )
+    parts += differ
+    return "; ".join(parts) + "."
 
 
 def _fiber3d_model_macros(doe: pd.DataFrame | None, sweep: pd.DataFrame | None, macro: str) -> list[str]:
@@ -466,14 +502,29 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
         enough = steps_enough(default_tolerance, tolerance)
         below = bool(len(at_default)) and at_default.bias.abs().max() <= tolerance
         worst = at_default.loc[at_default.bias.abs().idxmax()] if len(at_default) else None
+        cases = at_default.groupby(["case", "beta"]).bias.apply(lambda b: b.abs().max())
+        under = int((cases <= tolerance).sum())
+        shorter = sorted(set(default_tolerance.steps))[:-1]
+        if enough is not None:
+            enough_text = f"the bias of every case stays below that tolerance from {enough} steps on"
+        elif shorter and worst is not None:
+            # the longest runs are the reference (bias 0 by definition): say where the worst case is just short of them
+            last = default_tolerance[(default_tolerance.steps == shorter[-1])]
+            at_last = last.loc[last.bias.abs().idxmax()]
+            enough_text = (
+                f"the bias of the {at_last.case} at $\\beta = {at_last.beta:g}$ stays above it at every run length short of the "
+                f"longest runs' ({100 * at_last.bias:+.2f}\\,\\% at {int(shorter[-1])} steps), so its reference may not have converged"
+            )
+        else:
+            enough_text = NOT_COMPUTED
         lines += [
             _macro("DetectorBiasDefault", value_range(100 * at_default.bias, "{:+.2f}", dash=" to ")),
-            _macro("DetectorDefaultVerdict", "below" if below else "not below"),
-            _macro("DetectorWorst", f"the {worst.case} at $\\beta = {worst.beta:g}$" if worst is not None else NOT_COMPUTED),
             _macro(
-                "DetectorEnough",
-                f"from {enough} steps on" if enough is not None else f"at none of the run lengths up to {int(longest.steps.max())} steps",
+                "DetectorDefaultVerdict",
+                ("every case lies below" if below else f"{under} of {len(cases)} cases lie below") if len(cases) else NOT_COMPUTED,
             ),
+            _macro("DetectorWorst", f"the {worst.case} at $\\beta = {worst.beta:g}$" if worst is not None else NOT_COMPUTED),
+            _macro("DetectorEnough", enough_text),
             _macro("DetectorStepsLongest", int(longest.steps.max())),
             _macro("DetectorLongestOverPredicted", value_range(100 * longest.rel_error, "{:+.2f}", dash=" to ")),
             _macro("DetectorTolerancePercent", f"{100 * lig.detector.tolerance:g}"),

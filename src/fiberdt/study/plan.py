@@ -862,10 +862,12 @@ class Study:
         return figures
 
     def paper_fiber3d_cases(self) -> list[tuple[str, str, int]]:
-        """(model, scheme, n) of the 3D DOE tables the paper quotes: vv at the largest N."""
+        """(model, scheme, n) of the 3D DOE tables the paper quotes: vv (and
+        Euler, which the paper sets against it) at the largest N."""
         if not self.fiber3d.enabled or "vv" not in self.fiber3d.schemes:
             return []
-        return [(m, "vv", max(self.fiber3d.particles)) for m in self.fiber3d.models]
+        schemes = [s for s in ("vv", "euler") if s in self.fiber3d.schemes]
+        return [(m, s, max(self.fiber3d.particles)) for m in self.fiber3d.models for s in schemes]
 
     def paper_fiber3d_files(self) -> list[str]:
         """The 3D DOE tables of :meth:`paper_fiber3d_cases` (the primary convention)."""
