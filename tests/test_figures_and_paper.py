@@ -577,6 +577,9 @@ def test_the_paper_sets_the_bonds_side_by_side():
                     rows.append(table.assign(system=geometry, damping_mass=dm))
     alpha = pd.concat(rows, ignore_index=True)
     doe = pd.DataFrame({"beta": [0.0, 2.0, 50.0], "dt_crit": [1.0, 1.001, 0.999], "dt_predicted": [0.9, 1.0, 1.0]})
+    # the other convention's points are not the primary convention's measurement (p. 10 had mixed them)
+    other = doe.assign(dt_crit=[1.0, 1.5, 1.5], damping_mass="effective")
+    doe = pd.concat([doe.assign(damping_mass=study.primary_damping_mass), other], ignore_index=True)
     validation = pd.DataFrame({"rel_error": [0.0004, -0.0019, 0.0007]})
     blind = pd.DataFrame(
         [
@@ -1178,3 +1181,14 @@ def test_the_euler_conclusion_follows_each_bond_models_tables():
     assert text.startswith("On the 3D fibers of Guo's bond at $N = 500$ damped Euler's step is 1.0003 times exact Verlet's")
     assert "with the fork's bond Euler's step falls to 0.02 times Verlet's at $N = 500$ (bending binds it at 1 of 2 damped points" in text
     assert euler_conclusion({("guo", "vv", 500): vv}, 500) == ""
+
+
+def test_the_undamped_liggghts_steps_are_given_per_impact_velocity():
+    """At beta = 0 the measured step falls short of the prediction at the fast
+    impact only: said per velocity, not as a non-monotone verdict."""
+    from fiberdt.presentation.paper import undamped_by_velocity
+
+    undamped = pd.DataFrame(
+        {"velocity": [1.0, 1.0, 100.0, 100.0], "dt_crit": [0.9994, 0.9994, 0.894, 0.975], "dt_predicted": [1.0, 1.0, 1.0, 1.0]}
+    )
+    assert undamped_by_velocity(undamped) == "0.999 at 1\\,m/s and 0.894--0.975 at 100\\,m/s"

@@ -153,6 +153,8 @@ def test_the_papers_rule_macros_exist_with_and_without_the_stage(repo):
     assert "10 \\% Rayleigh" in text and "10 % Rayleigh" not in text
     assert "up to 3.00 times the exact step" in text
     assert "no step at $\\beta$ from 0 to 1 (50\\,\\% of the points), safe where it gives one" in text
+    # "never unsafe" of a rule that gives few steps says how few (MercuryDPM gives none at beta > 0 in the default study)
+    assert "MercuryDPM collision time / 50 (where it gives a step: 50\\,\\% of the points) is never unsafe" in text
     assert "10 \\% Rayleigh" in rules_table(summary, "full")
     # one row per rule and bond model, six columns (a column group per
     # model made the default study's table 1.5 text widths wide)

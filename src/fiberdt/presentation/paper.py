@@ -69,6 +69,18 @@ def tex_number(value: float, digits: int = 3) -> str:
     return f"${mantissa}\\times 10^{{{int(exponent)}}}$"
 
 
+def undamped_by_velocity(undamped: pd.DataFrame) -> str:
+    """The undamped points' measured over predicted step per impact
+    velocity: ``0.9994 at 1 m/s and 0.894--0.975 at 100 m/s``."""
+    if not len(undamped):
+        return NOT_COMPUTED
+    parts = [
+        f"{value_range(rows.dt_crit / rows.dt_predicted, '{:.3f}')} at {velocity:g}\\,m/s"
+        for velocity, rows in undamped.groupby("velocity", sort=True)
+    ]
+    return _list(parts, "{}")
+
+
 def within_percent(ratios) -> str:
     """The bound "within X %" of ``ratios`` about 1: the largest
     ``|ratio - 1|`` in per cent, rounded *up* to two significant digits, so
@@ -444,10 +456,20 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
             _macro("LiggghtsRunsMean", f"{data.liggghts.runs.mean():.1f}"),
             _macro("LiggghtsRunsTotal", int(data.liggghts.runs.sum())),
             _macro("UndampedMeasuredOverPredicted", value_range(undamped.dt_crit / undamped.dt_predicted, "{:.2f}")),
+            _macro("UndampedByVelocity", undamped_by_velocity(undamped)),
+            _macro("MeasuredOffPredictedAll", within_percent((damped_all := doe[doe.beta > 0]).dt_crit / damped_all.dt_predicted)),
         ]
     else:
         lines += [
-            _macro(m, NOT_COMPUTED) for m in ("LiggghtsPoints", "LiggghtsRunsMean", "LiggghtsRunsTotal", "UndampedMeasuredOverPredicted")
+            _macro(m, NOT_COMPUTED)
+            for m in (
+                "LiggghtsPoints",
+                "LiggghtsRunsMean",
+                "LiggghtsRunsTotal",
+                "UndampedMeasuredOverPredicted",
+                "UndampedByVelocity",
+                "MeasuredOffPredictedAll",
+            )
         ]
     lines += [
         _macro("LiggghtsSpheres", n),
@@ -561,7 +583,7 @@ def _bond_macros(data: PaperData) -> list[str]:
                 row = alpha_row(data.alpha, liggghts_method(bond), "vv", n, "linearized", dm, system=geometry, reference_step=reference)
             lines.append(_macro(f"AlphaPub{macro}{gmacro}", _alpha_fmt(row)))
         doe = data.bond_does.get(bond)
-        damped = doe[doe.beta > 0] if _present(doe) else None
+        damped = doe[(doe.beta > 0) & (doe.damping_mass == data.study.primary_damping_mass)] if _present(doe) else None
         measured = value_range(damped.dt_crit / damped.dt_predicted, "{:.4f}") if _present(damped) else NOT_COMPUTED
         lines.append(_macro(f"MeasuredOverPredicted{macro}", measured))
         validation = data.bond_validations.get(bond)
@@ -1406,6 +1428,8 @@ def rules_by_damping(summary: pd.DataFrame, damping_mass: str) -> tuple[str, str
     worst = rows.groupby("rule", sort=False).worst_ratio.max()
     unsafe = rows.groupby("rule", sort=False).unsafe_fraction.max() > 0
     gaps = rows.groupby("rule", sort=False).no_step.max() > 0
+    # the share of the DOE where a rule gives a step at all (the least over the bond models)
+    stepped = (1.0 - rows.no_step / rows.points).groupby(rows.rule, sort=False).min()
     blind = [r for r in worst.index if not RULES[r].knows_damping]
     aware = [r for r in worst.index if RULES[r].knows_damping]
     if blind:
@@ -1420,7 +1444,11 @@ def rules_by_damping(summary: pd.DataFrame, damping_mass: str) -> tuple[str, str
     else:
         sentence = "No rule that ignores damping is compared"
     if aware:
-        good = [_tex_escape(RULES[r].label) + (" (where it gives a step)" if gaps[r] else "") for r in aware if not unsafe[r]]
+        good = [
+            _tex_escape(RULES[r].label) + (f" (where it gives a step: {100 * stepped[r]:.0f}\\,\\% of the points)" if gaps[r] else "")
+            for r in aware
+            if not unsafe[r]
+        ]
         bad = [f"{_tex_escape(RULES[r].label)} (up to {ratio_text(worst[r])})" for r in aware if unsafe[r]]
         damped = "Of the rules that know damping, " + (", ".join(good) if good else "none") + " "
         damped += ("is" if len(good) == 1 else "are") + " never unsafe"
