@@ -541,11 +541,13 @@ def dt_vs_beta(
         if scheme != "vv" or n != n_chain:
             continue
         data = frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta")
-        # a dot at each DOE level: the line joins sparse beta levels straight
+        # a dot at each DOE level: the line joins sparse beta levels straight;
+        # drawn over the chain's markers (the fork's bond, axial-bound, lies on the chain's curve)
         ax.plot(
             data.beta,
             data.dt_crit,
             linewidth=0.9,
+            zorder=3.0,
             **DOE_DOTS,
             **{**MODEL_STYLE[model], "label": f"{MODEL_STYLE[model]['label']} (VV exact), N={n}"},
         )

@@ -666,7 +666,8 @@ def nearest_to_published(reconciliation: pd.DataFrame, method: str) -> str:
         return ""
     gap, label, value, row = best
     return (
-        f"The nearest of these to the published {float(row.published_alpha):g} is {label} with the "
+        f"Of all this pipeline's alphas (models and measurements, every convention) the nearest to the published "
+        f"{float(row.published_alpha):g} is {label} with the "
         f"{row.damping_mass} damping mass against {REFERENCE_LABELS[row.reference_step]}, {value:.4f} "
         f"({100 * gap:+.1f}\\,\\%)."
     )
@@ -1010,12 +1011,12 @@ def free_fiber_sentence(table: pd.DataFrame) -> str:
     if len(others):
         labels = _list([_model_label(m) for m in dict.fromkeys(others.model)], "{}")
         ratio = float(others.angular_momentum.abs().max()) / scale
-        kept_text = f"keeps zero angular momentum with {labels} (at most {ratio:.0e} of the fork's largest); "
+        kept_text = f"keeps zero angular momentum with {labels} (at most {tex_number(ratio, 2)} of the fork's largest); "
     return (
         f"Released at rest with every sphere turned by {first.shear_angle:g}\\,rad (every bond sheared), a free fiber of "
         f"{int(first.n_particles)} spheres {kept_text}with the fork's bond it ends turning at up to "
         f"{abs(worst.spin_per_guo_step):.3g} times that angle per $\\Delta t_{{\\mathrm{{Guo}}}}$ ($\\beta = {worst.beta:.4g}$, "
-        f"{worst.damping_mass} damping mass), as the closed form $g^T C x_0$ says (to {closed:.0e}, relative). "
+        f"{worst.damping_mass} damping mass), as the closed form $g^T C x_0$ says (to {tex_number(closed, 2)}, relative). "
         f"The kinetic energy of that spin is {tex_number(energy.min())} to {tex_number(energy.max())} times "
         f"the strain energy the fiber was released with over the damped $\\beta$ levels"
         + (": the dashpots do work on the fiber" if fork.spin_energy_ratio.max() > 1 else "")
