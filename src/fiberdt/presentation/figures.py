@@ -58,8 +58,6 @@ MODEL_STYLE = {
     "composite": {"color": "0.15", "linestyle": "--", "label": "3D fiber, LIGGGHTS bond"},
     "fork": {"color": "#D55E00", "linestyle": ":", "label": "3D fiber, the fork's bond"},
 }
-#: Small dots at the DOE's levels on a model's line (its beta levels are sparse).
-DOE_DOTS = {"marker": ".", "markersize": 3.0}
 #: The families of the 3D fiber: marker per binding mode.
 MODE_STYLE = {
     "axial": {"marker": "s", "color": "#0072B2"},
@@ -541,14 +539,14 @@ def dt_vs_beta(
         if scheme != "vv" or n != n_chain:
             continue
         data = frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta")
-        # a dot at each DOE level: the line joins sparse beta levels straight;
-        # drawn over the chain's markers (the fork's bond, axial-bound, lies on the chain's curve)
+        # drawn over the chain's markers (the fork's bond, axial-bound, lies on
+        # the chain's curve); no dots at the DOE levels: they lay under the
+        # LIGGGHTS markers and the hidden-legend check flagged them
         ax.plot(
             data.beta,
             data.dt_crit,
             linewidth=0.9,
             zorder=3.0,
-            **DOE_DOTS,
             **{**MODEL_STYLE[model], "label": f"{MODEL_STYLE[model]['label']} (VV exact), N={n}"},
         )
         references = data if references is None else references
@@ -574,7 +572,6 @@ def dt_vs_beta(
                     ref.beta,
                     ref.dt_crit,
                     linewidth=0.9,
-                    **DOE_DOTS,
                     **{**MODEL_STYLE["composite"], "label": f"{MODEL_STYLE['composite']['label']} (VV exact), N={n}"},
                 )
         _references(right, references.iloc[0] if references is not None else data.iloc[0], None, hertz_velocity)
