@@ -830,6 +830,10 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     blind = liggghts.iloc[:1].assign(wall_s=3.0, runs=18)
     costs = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, liggghts, blind)
     assert costs.method.is_unique
+    # the blind sample's points are counted as the paper counts them (per convention), not as rows
+    both = pd.concat([blind, blind.assign(damping_mass="effective")], ignore_index=True)
+    twice = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, liggghts, both)
+    assert (twice.detail.str.contains("1 DOE points x 2 conventions")).sum() == 2
     assert set(costs[costs.method.str.startswith("LIGGGHTS")].clock) == {"wall"}
     assert set(costs[~costs.method.str.startswith("LIGGGHTS")].clock) == {"CPU"}
     config = validate_config({"eigen": {"particles": [10], "schemes": ["vv"]}, "fiber3d": {"enabled": False}})

@@ -89,9 +89,11 @@ def method_costs(
         if blind is not None and len(blind):
             keys = ["youngs_modulus", "beta", "velocity", "geometry", "damping_mass"]
             same = liggghts.merge(blind[keys], on=keys)
+            # the sample's DOE points, each bisected in every convention (the paper's "12 DOE points")
+            sample = f"{len(blind.drop_duplicates(keys[:-1]))} DOE points x {blind.damping_mass.nunique()} conventions"
             add(
                 "LIGGGHTS, bracketed start, blind-sample points",
-                f"the {len(blind)} points of the blind sample",
+                f"the blind sample's {sample}",
                 len(same),
                 float(same.wall_s.mean()),
                 float(same.wall_s.sum()),
@@ -101,7 +103,7 @@ def method_costs(
             per_point = float(blind.wall_s.mean())
             add(
                 "LIGGGHTS, blind start (1e-6 s)",
-                f"a sample of {len(blind)} points; whole-DOE total extrapolated",
+                f"a sample of {sample}; whole-DOE total extrapolated",
                 len(liggghts),
                 per_point,
                 per_point * len(liggghts),
