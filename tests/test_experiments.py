@@ -54,7 +54,10 @@ def test_a_fiber_style_bond_finds_the_checkouts_build(monkeypatch, built):
     from fiberdt.physics.material import Material
     from fiberdt.study.settings import BisectionSettings, FiberSetup
 
-    monkeypatch.delenv(LIBRARY_VARIABLE, raising=False)
+    # setenv first: monkeypatch then restores the variable (or its absence) after the test, also the
+    # value Experiment writes into os.environ (unset before, it had leaked into every later test)
+    monkeypatch.setenv(LIBRARY_VARIABLE, "")
+    monkeypatch.delenv(LIBRARY_VARIABLE)
     monkeypatch.setattr(experiments, "source_built_library", lambda: built)
     glass = Material(radius=1e-3, density=2500.0, poisson=0.25)
     make = lambda: experiments.Experiment(None, packaged_maps("vv"), glass, FiberSetup(bond="fork"), BisectionSettings())  # noqa: E731
