@@ -11,7 +11,50 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fiberdt.liggghts.energy import kinetic_energy, rigid_energy, vibration_energy
+from fiberdt.liggghts.energy import VibrationMeter
+
+# ---------------------------------------------------- an independent oracle
+# The same energies written plainly with numpy (the worker's meter is a
+# hand-unrolled version of these, tested against them below).
+
+
+def kinetic_energy(velocity: np.ndarray, omega: np.ndarray, mass: np.ndarray, inertia: np.ndarray) -> float:
+    """Translational plus rotational kinetic energy of spheres (J): rows of
+    ``velocity`` and ``omega`` (m/s, rad/s) per sphere, ``mass`` (kg) and
+    ``inertia`` (the sphere's moment, kg m^2) per sphere."""
+    return float(0.5 * (mass @ np.einsum("ij,ij->i", velocity, velocity)) + 0.5 * (inertia @ np.einsum("ij,ij->i", omega, omega)))
+
+
+def rigid_energy(
+    position: np.ndarray, velocity: np.ndarray, omega: np.ndarray, mass: np.ndarray, inertia: np.ndarray, fiber: np.ndarray
+) -> float:
+    """Kinetic energy of each fiber's rigid motion, summed over the fibers
+    (J): ``M V^2 / 2`` of its centre of mass plus ``L^T I^-1 L / 2`` of its
+    angular momentum ``L`` about the centre of mass (spheres' spin
+    included) with the fiber's inertia tensor ``I`` (spheres as points
+    about the centre, plus each sphere's own moment). ``fiber`` labels the
+    spheres of each fiber (LIGGGHTS' molecule IDs)."""
+    total = 0.0
+    for label in np.unique(fiber):
+        mine = fiber == label
+        m, j = mass[mine], inertia[mine]
+        big_m = m.sum()
+        centre = m @ position[mine] / big_m
+        drift = m @ velocity[mine] / big_m
+        r, u = position[mine] - centre, velocity[mine] - drift
+        momentum = (m[:, None] * np.cross(r, u)).sum(axis=0) + (j[:, None] * omega[mine]).sum(axis=0)
+        tensor = (m * np.einsum("ij,ij->i", r, r)).sum() * np.eye(3) - (m[:, None] * r).T @ r + j.sum() * np.eye(3)
+        total += 0.5 * big_m * drift @ drift + 0.5 * momentum @ np.linalg.solve(tensor, momentum)
+    return float(total)
+
+
+def vibration_energy(
+    position: np.ndarray, velocity: np.ndarray, omega: np.ndarray, mass: np.ndarray, inertia: np.ndarray, fiber: np.ndarray
+) -> float:
+    """Kinetic energy less each fiber's rigid motion (:func:`rigid_energy`), J: zero for
+    fibers that translate and turn as rigid bodies, all of it for a mode with
+    neither momentum nor angular momentum."""
+    return kinetic_energy(velocity, omega, mass, inertia) - rigid_energy(position, velocity, omega, mass, inertia, fiber)
 
 
 def fiber(n=11, spacing=2e-3, mass=4e-6, inertia=1.6e-12, offset=(0.0, 0.0, 0.0), axis=(1.0, 0.0, 0.0)):
@@ -38,7 +81,7 @@ def test_a_rigidly_moving_pair_of_fibers_has_no_vibration_energy():
     total = kinetic_energy(v, omega, mass, inertia)
     assert total > 0
     assert rigid_energy(x, v, omega, mass, inertia, label) == pytest.approx(total, rel=1e-12)
-    assert abs(vibration_energy(x, v, omega, mass, inertia, label)) < 1e-12 * total
+    assert abs(VibrationMeter(mass, inertia, label)(x, v, omega)) < 1e-12 * total
 
 
 def test_a_mode_without_momentum_is_all_vibration():
@@ -55,7 +98,7 @@ def test_a_mode_without_momentum_is_all_vibration():
     omega = np.zeros_like(x)
     label = np.ones(n, dtype=int)
     total = kinetic_energy(v, omega, m, j)
-    assert vibration_energy(x, v, omega, m, j, label) == pytest.approx(total, rel=1e-12)
+    assert VibrationMeter(m, j, label)(x, v, omega) == pytest.approx(total, rel=1e-12)
 
 
 def test_the_rigid_part_is_the_energy_of_the_fibers_angular_momentum():
@@ -70,6 +113,8 @@ def test_the_rigid_part_is_the_energy_of_the_fibers_angular_momentum():
     momentum = 2 * m * a * a * w + 2 * j * s
     expected = momentum**2 / (2 * (2 * m * a * a + 2 * j))
     assert rigid_energy(x, v, omega, mass, inertia, np.array([1, 1])) == pytest.approx(expected, rel=1e-12)
+    kinetic = kinetic_energy(v, omega, mass, inertia)
+    assert kinetic - VibrationMeter(mass, inertia, [1, 1])(x, v, omega) == pytest.approx(expected, rel=1e-12)
 
 
 @pytest.fixture(scope="module")
@@ -121,8 +166,6 @@ def test_the_fork_fibers_spin_up_fails_the_total_criterion_not_the_vibration_one
 def test_the_worker_meter_is_the_general_function():
     """VibrationMeter (the worker's per-check reader) against vibration_energy
     on random states of two fibers."""
-    from fiberdt.liggghts.energy import VibrationMeter
-
     xa, m, j = fiber()
     xb, _, _ = fiber(offset=(0.03, 0.01, 0.0), axis=(1.0, 1.0, 0.3))
     x = np.vstack([xa, xb])

@@ -35,52 +35,20 @@ from __future__ import annotations
 import numpy as np
 
 
-def kinetic_energy(velocity: np.ndarray, omega: np.ndarray, mass: np.ndarray, inertia: np.ndarray) -> float:
-    """Translational plus rotational kinetic energy of spheres (J): rows of
-    ``velocity`` and ``omega`` (m/s, rad/s) per sphere, ``mass`` (kg) and
-    ``inertia`` (the sphere's moment, kg m^2) per sphere."""
-    return float(0.5 * (mass @ np.einsum("ij,ij->i", velocity, velocity)) + 0.5 * (inertia @ np.einsum("ij,ij->i", omega, omega)))
-
-
-def rigid_energy(
-    position: np.ndarray, velocity: np.ndarray, omega: np.ndarray, mass: np.ndarray, inertia: np.ndarray, fiber: np.ndarray
-) -> float:
-    """Kinetic energy of each fiber's rigid motion, summed over the fibers
-    (J): ``M V^2 / 2`` of its centre of mass plus ``L^T I^-1 L / 2`` of its
-    angular momentum ``L`` about the centre of mass (spheres' spin
-    included) with the fiber's inertia tensor ``I`` (spheres as points
-    about the centre, plus each sphere's own moment). ``fiber`` labels the
-    spheres of each fiber (LIGGGHTS' molecule IDs)."""
-    total = 0.0
-    for label in np.unique(fiber):
-        mine = fiber == label
-        m, j = mass[mine], inertia[mine]
-        big_m = m.sum()
-        centre = m @ position[mine] / big_m
-        drift = m @ velocity[mine] / big_m
-        r, u = position[mine] - centre, velocity[mine] - drift
-        momentum = (m[:, None] * np.cross(r, u)).sum(axis=0) + (j[:, None] * omega[mine]).sum(axis=0)
-        tensor = (m * np.einsum("ij,ij->i", r, r)).sum() * np.eye(3) - (m[:, None] * r).T @ r + j.sum() * np.eye(3)
-        total += 0.5 * big_m * drift @ drift + 0.5 * momentum @ np.linalg.solve(tensor, momentum)
-    return float(total)
-
-
-def vibration_energy(
-    position: np.ndarray, velocity: np.ndarray, omega: np.ndarray, mass: np.ndarray, inertia: np.ndarray, fiber: np.ndarray
-) -> float:
-    """Kinetic energy less each fiber's rigid motion (:func:`rigid_energy`), J: zero for
-    fibers that translate and turn as rigid bodies, all of it for a mode with
-    neither momentum nor angular momentum."""
-    return kinetic_energy(velocity, omega, mass, inertia) - rigid_energy(position, velocity, omega, mass, inertia, fiber)
-
-
 class VibrationMeter:
-    """:func:`vibration_energy` of fixed spheres (masses, moments, fibers
-    given once), for a check every few hundred steps. One pass of plain
-    float sums per fiber (mass-weighted moments of x and v about the
-    origin, shifted to the centre of mass afterwards) and a 3 x 3 solve by
-    cofactors: on 22 spheres numpy's per-call overhead made the general
-    function cost half a millisecond a check, a third of a run."""
+    """The vibration energy of fixed spheres (masses, moments, fibers given
+    once): the kinetic energy less, per fiber, ``M V^2 / 2`` of its centre
+    of mass and ``L^T I^-1 L / 2`` of its angular momentum ``L`` about the
+    centre of mass (spheres' spin included) with its inertia tensor ``I``
+    (spheres as points about the centre, plus each sphere's own moment).
+    Zero for fibers that move as rigid bodies, all of the kinetic energy for
+    a mode with neither momentum nor angular momentum.
+
+    Read at every energy check of a run, so written for 22 spheres: one pass
+    of plain float sums per fiber (mass-weighted moments of x and v about
+    the origin, shifted to the centre of mass afterwards) and a 3 x 3 solve
+    by cofactors; with numpy per call a check cost half a millisecond, a
+    third of a run."""
 
     def __init__(self, mass, inertia, fiber) -> None:
         mass, inertia, fiber = list(map(float, mass)), list(map(float, inertia)), list(fiber)

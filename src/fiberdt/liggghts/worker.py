@@ -120,7 +120,7 @@ def check_steps(steps: int, chunk: int, growth: float = 1.0, largest: int | None
 
 def _vibration_reader(lmp, request: dict):
     """A function of no arguments that returns the kinetic energy less each
-    fiber's rigid motion now (:func:`fiberdt.liggghts.energy.vibration_energy`),
+    fiber's rigid motion now (:class:`fiberdt.liggghts.energy.VibrationMeter`),
     from the spheres' positions, velocities and spins gathered by atom ID."""
     from .energy import VibrationMeter
 
@@ -144,11 +144,12 @@ def _run_case(lmp, workdir: Path, request: dict) -> dict:
     lmp.command("thermo_style custom step")
     lmp.command("thermo 0")
     lmp.command("run 0")
-    initial = lmp.scalar_sum("ke", "rke")()
+    kinetic = lmp.scalar_sum("ke", "rke")
+    initial = kinetic()
     # the run's criterion (fiberdt.liggghts.energy): the energy that must
     # stay below the initial kinetic energy (the impact's) times 1 + tolerance
     vibration = request.get("energy") == "vibration"
-    energy_of = _vibration_reader(lmp, request) if vibration else lmp.scalar_sum("ke", "rke")
+    energy_of = _vibration_reader(lmp, request) if vibration else kinetic
     measured = "vibration energy" if vibration else "kinetic energy"
     limit = initial * (1.0 + request["ke_tolerance"])
     checks = check_steps(int(request["steps"]), int(request["chunk"]), float(request.get("chunk_growth", 1.0)), request.get("chunk_max"))

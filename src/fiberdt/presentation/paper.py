@@ -440,24 +440,19 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
             damped = rows[rows.beta > 0]
             lines += [
                 _macro(f"MeasuredOverPredicted{macro}", value_range(damped.dt_crit / damped.dt_predicted, "{:.4f}")),
-                _macro(f"MeasuredOffPredicted{macro}", within_percent(damped.dt_crit / damped.dt_predicted)),
                 _macro(f"MeasuredOverAxial{macro}", value_range(damped.dt_crit / damped.dt_axial, "{:.3f}")),
                 _macro(f"RunsMean{macro}", f"{rows.runs.mean():.1f}"),
             ]
         else:
-            lines += [
-                _macro(f"{m}{macro}", NOT_COMPUTED)
-                for m in ("MeasuredOverPredicted", "MeasuredOffPredicted", "MeasuredOverAxial", "RunsMean")
-            ]
+            lines += [_macro(f"{m}{macro}", NOT_COMPUTED) for m in ("MeasuredOverPredicted", "MeasuredOverAxial", "RunsMean")]
     if _present(doe):
-        undamped = doe[doe.beta == 0]
+        undamped, damped = doe[doe.beta == 0], doe[doe.beta > 0]
         lines += [
             _macro("LiggghtsPoints", len(data.liggghts)),
             _macro("LiggghtsRunsMean", f"{data.liggghts.runs.mean():.1f}"),
             _macro("LiggghtsRunsTotal", int(data.liggghts.runs.sum())),
-            _macro("UndampedMeasuredOverPredicted", value_range(undamped.dt_crit / undamped.dt_predicted, "{:.2f}")),
             _macro("UndampedByVelocity", undamped_by_velocity(undamped)),
-            _macro("MeasuredOffPredictedAll", within_percent((damped_all := doe[doe.beta > 0]).dt_crit / damped_all.dt_predicted)),
+            _macro("MeasuredOffPredictedAll", within_percent(damped.dt_crit / damped.dt_predicted)),
         ]
     else:
         lines += [
@@ -466,7 +461,6 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
                 "LiggghtsPoints",
                 "LiggghtsRunsMean",
                 "LiggghtsRunsTotal",
-                "UndampedMeasuredOverPredicted",
                 "UndampedByVelocity",
                 "MeasuredOffPredictedAll",
             )
@@ -522,10 +516,10 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
         at_default = default_tolerance[default_tolerance.steps == bisection.steps]
         longest = default_tolerance[default_tolerance.steps == default_tolerance.steps.max()]
         enough = steps_enough(default_tolerance, tolerance)
-        below = bool(len(at_default)) and at_default.bias.abs().max() <= tolerance
         worst = at_default.loc[at_default.bias.abs().idxmax()] if len(at_default) else None
         cases = at_default.groupby(["case", "beta"]).bias.apply(lambda b: b.abs().max())
         under = int((cases <= tolerance).sum())
+        below_text = "every case lies below" if under == len(cases) else f"{under} of {len(cases)} cases lie below"
         shorter = sorted(set(default_tolerance.steps))[:-1]
         if enough is not None:
             enough_text = f"the bias of every case stays below that tolerance from {enough} steps on"
@@ -543,7 +537,7 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
             _macro("DetectorBiasDefault", value_range(100 * at_default.bias, "{:+.2f}", dash=" to ")),
             _macro(
                 "DetectorDefaultVerdict",
-                ("every case lies below" if below else f"{under} of {len(cases)} cases lie below") if len(cases) else NOT_COMPUTED,
+                below_text if len(cases) else NOT_COMPUTED,
             ),
             _macro("DetectorWorst", f"the {worst.case} at $\\beta = {worst.beta:g}$" if worst is not None else NOT_COMPUTED),
             _macro("DetectorEnough", enough_text),
@@ -1462,7 +1456,7 @@ def rules_by_damping(summary: pd.DataFrame, damping_mass: str) -> tuple[str, str
 
 #: The rules whose verdict depends on the damping convention they are read in
 #: (the fork's formulas: the fork's own dashpots use the effective mass).
-CONVENTION_RULES = ("fork_getmindt", "fork_examples")
+CONVENTION_RULES = tuple(f"fork_{formula}" for formula in FORK_FORMULA_MACRO)
 
 
 def rules_other_convention(summary: pd.DataFrame, damping_mass: str) -> str:
