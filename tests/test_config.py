@@ -63,6 +63,7 @@ BAD = [
     ({"material": {"density": -1.0}}, "config key material.density"),
     ({"material": {"poisson": 0.7}}, "config key material.poisson"),
     ({"damping_mass": "half"}, "config key damping_mass: 'half' is not one of ['full', 'effective']"),
+    ({"liggghts": {"energy": "kinetic"}}, "config key liggghts.energy: 'kinetic' is not one of ['vibration', 'total']"),
     ({"matrial": {}}, "config key matrial: not a known key"),
     ({"doe": {"youngs_modulus": {"start": "1.0e9", "stop": 2.0e9}}}, "YAML needs an exponent sign"),
     ({"doe": {"youngs_modulus": {"start": 0.0, "stop": 2.0e9}}}, "config key doe.youngs_modulus.start: must lie in (0, 1e+13]"),
