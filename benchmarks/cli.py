@@ -11,14 +11,20 @@ each time, the median wall time of ``--repeat`` runs (default 11) of
 
 It prints wall and CPU time (user + system of the child), and the load
 average before and after, which says what else ran.
+
+The package's bytecode is compiled first, as ``pip install`` does: an
+editable checkout under ``PYTHONDONTWRITEBYTECODE=1`` (set on some
+machines) would otherwise compile every module on every run, 0.08 s of
+each. ``--source`` skips that and times the uncompiled checkout.
 ``--quick`` runs each case once (a smoke test of the same code paths).
 
-    .venv/bin/python benchmarks/cli.py [--repeat N] [--quick]
+    .venv/bin/python benchmarks/cli.py [--repeat N] [--quick] [--source]
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import re
 import resource
@@ -55,7 +61,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=11)
     parser.add_argument("--quick", action="store_true", help="each case once")
+    parser.add_argument("--source", action="store_true", help="do not compile the package's bytecode first")
     args = parser.parse_args()
+    package = Path(importlib.util.find_spec("fiberdt").origin).parent
+    if not args.source:
+        subprocess.run([sys.executable, "-m", "compileall", "-q", str(package)], check=True)
     repeat = 1 if args.quick else args.repeat
     fiberdt = [sys.executable, "-m", "fiberdt"]
     bond = [] if "fork" in BOND_MODELS else ["--bond", "guo"]
@@ -67,6 +77,7 @@ def main() -> None:
         ("check in.liggghts (README)", [*fiberdt, "check", "in.liggghts", "--dt", "1e-9", *bond]),
     ]
     print(f"fiberdt command, a new process each time, median of {repeat}; {os.cpu_count()} cores")
+    print(f"package {package}: " + ("uncompiled (--source)" if args.source else "bytecode compiled first, as pip install does"))
     print(f"  {'case':30s} {'wall s':>7s} {'CPU s':>7s}   (CPU: user + system of the process, less bent by other load)")
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     with tempfile.TemporaryDirectory() as work:

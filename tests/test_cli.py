@@ -219,6 +219,19 @@ def test_the_command_line_path_imports_no_sympy():
     assert out.strip().splitlines()[-1] == "False"
 
 
+def test_a_short_fiber_s_step_imports_no_scipy_linalg():
+    """The light path of ``fiberdt timestep`` (issue 18's 0.3 s): a fiber up
+    to the dense order factors with numpy's LAPACK, so importing
+    ``scipy.linalg`` (0.2 s, most of a run) is never paid."""
+    argv = ["timestep", "--youngs", "5e9", "--radius", "1e-3", "--density", "2500", "--beta", "10", "--spheres", "11"]
+    program = (
+        f"import sys; from fiberdt.cli import main; main({argv!r}); "
+        "print(sorted(m for m in sys.modules if m.split('.')[:2] == ['scipy', 'linalg'] or m in ('numpy.random', 'numpy.ma')))"
+    )
+    out = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, check=True).stdout
+    assert out.strip().splitlines()[-1] == "[]"
+
+
 def test_console_script_and_module_agree():
     args = ["timestep", "--youngs", "5e9", "--radius", "1e-3", "--density", "2500", "--beta", "2", "--json"]
     script = subprocess.run(

@@ -352,3 +352,27 @@ def test_the_unsymmetric_solver_gives_the_same_step_every_time(maps):
     assert len(steps) == 1
     long = {critical_steps(maps["vv"], fiber(50.0, 300), "fork").bending for _ in range(2)}
     assert len(long) == 1
+
+
+@pytest.mark.parametrize("n", [9, 200])  # the dense path (numpy) and the banded one (LAPACK's band routines)
+def test_symmetric_band_factor_solve_and_product_match_the_dense_matrix(n):
+    from fiberdt.physics.banded import DENSE_ORDER
+
+    assert (n <= DENSE_ORDER) == (n == 9)
+    rng = np.random.default_rng(n)
+    w = 3
+    band = rng.normal(size=(w + 1, n))
+    for offset in range(1, w + 1):
+        band[w - offset, :offset] = 0.0  # unused corner of the storage
+    matrix = Banded(band)
+    dense = matrix.dense()
+    gram = Banded(band.copy())
+    gram.band[w] += np.abs(dense).sum(axis=1) + 1.0  # diagonally dominant: positive definite
+    vector = rng.normal(size=n)
+    np.testing.assert_allclose(matrix.matvec(vector), dense @ vector, rtol=1e-13, atol=1e-13)
+    np.testing.assert_allclose(gram.solve(vector), np.linalg.solve(gram.dense(), vector), rtol=1e-12)
+    assert gram.positive_definite()
+    assert np.linalg.eigvalsh(dense)[0] < 0 and not matrix.positive_definite()
+    shifted = Banded(gram.band.copy())
+    shifted.band[w] -= np.linalg.eigvalsh(gram.dense())[0] * (1 + 1e-9)  # just past semidefinite
+    assert not shifted.positive_definite()

@@ -15,6 +15,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+#: Up to this order the symmetric factor and solve run on the dense matrix
+#: through numpy's LAPACK: as quick at this size, and a ``fiberdt timestep``
+#: of a short fiber then never imports ``scipy.linalg`` (0.2 s of its 0.6 s).
+DENSE_ORDER = 128
+
 
 @dataclass(frozen=True)
 class Banded:
@@ -51,6 +56,37 @@ class Banded:
         for offset in range(w + 1):
             band[w - offset, offset:] *= scale[: n - offset] * scale[offset:]
         return Banded(band)
+
+    def positive_definite(self) -> bool:
+        """Whether the matrix has a Cholesky factor (LAPACK's ``dpbtrf`` on
+        the band, O(N); ``dpotrf`` on the dense matrix up to :data:`DENSE_ORDER`)."""
+        if self.size <= DENSE_ORDER:
+            try:
+                np.linalg.cholesky(self.dense())
+            except np.linalg.LinAlgError:
+                return False
+            return True
+        from scipy.linalg.lapack import dpbtrf
+
+        return dpbtrf(self.band, lower=0)[1] == 0
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        """``A^-1 rhs`` for a positive definite ``A``."""
+        if self.size <= DENSE_ORDER:
+            return np.linalg.solve(self.dense(), rhs)
+        from scipy.linalg import solveh_banded
+
+        return solveh_banded(self.band, rhs)
+
+    def matvec(self, vector: np.ndarray) -> np.ndarray:
+        """``A vector``, diagonal by diagonal (O(N w))."""
+        n, w = self.size, self.bandwidth
+        product = self.band[w] * vector
+        for offset in range(1, w + 1):
+            diagonal = self.band[w - offset, offset:]  # A[j - offset, j]
+            product[: n - offset] += diagonal * vector[offset:]
+            product[offset:] += diagonal * vector[: n - offset]
+        return product
 
     def combined(self, other: Banded, a: float, b: float) -> Banded:
         """``a self + b other``."""

@@ -160,19 +160,17 @@ def vv_critical_step(stiffness, damping, rtol: float = 1e-14):
     ``4 I - dt^2 K~ - 2 dt C~`` is positive definite exactly below the root
     and loses definiteness above it (it decreases with ``dt``), so the root
     is bisected on its definiteness: for :class:`Banded` matrices by whether
-    LAPACK's banded Cholesky factor exists (O(N) per step, no N x N matrix);
+    their Cholesky factor exists (:meth:`Banded.positive_definite`, O(N) per
+    step);
     for a stack of small dense matrices (shape ``(..., n, n)``, one problem
     each) by their eigenvalues, all problems at once.
     """
     if isinstance(stiffness, Banded):
-        from scipy.linalg.lapack import dpbtrf
-
         identity = np.zeros_like(stiffness.band)
         identity[stiffness.bandwidth] = 4.0
 
         def stable(dt):
-            band = identity - dt * dt * stiffness.band - 2.0 * dt * damping.band
-            return dpbtrf(band, lower=0)[1] == 0
+            return Banded(identity - dt * dt * stiffness.band - 2.0 * dt * damping.band).positive_definite()
 
         k_max, c_max = stiffness.gershgorin(), damping.gershgorin()
         return float(_bisect_definite(stable, np.float64(k_max), np.float64(c_max), rtol))
@@ -264,8 +262,8 @@ def euler_critical_step(stiffness: np.ndarray, damping: np.ndarray):
 def _is_scheme(maps: AmplificationMaps, expected) -> bool:
     """Whether the derived maps are the block form ``expected(W, B, dt)`` the
     structured solver's proof assumes (checked on a random system)."""
-    rng = np.random.default_rng(0)
-    a, b = rng.normal(size=(3, 3)), rng.normal(size=(3, 3))
+    # generic fixed matrices (numpy.random would cost a CLI run 16 ms of imports)
+    a, b = np.sin(np.arange(1.0, 10.0)).reshape(3, 3), np.cos(np.arange(2.0, 11.0)).reshape(3, 3)
     w, c, dt = -(a @ a.T), -(b @ b.T), 0.37
     return bool(np.allclose(maps.block_matrix(w, c, dt), expected(w, c, dt), rtol=1e-13, atol=1e-13))
 

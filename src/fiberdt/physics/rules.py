@@ -289,9 +289,7 @@ def _quadratic_form(matrix, vector: np.ndarray) -> float:
     if isinstance(matrix, GeneralBanded):  # the fork's unsymmetric damping: v^T C v = v^T sym(C) v
         matrix = matrix.symmetric_part()
     if isinstance(matrix, Banded):
-        from scipy.linalg.blas import dsbmv
-
-        return float(vector @ dsbmv(matrix.bandwidth, 1.0, matrix.band, vector))
+        return float(vector @ matrix.matvec(vector))
     return float(np.real(np.conj(vector) @ np.asarray(matrix) @ vector))
 
 
@@ -302,18 +300,15 @@ def _top_eigenpair(matrix: Banded) -> tuple[float, np.ndarray]:
     is, :func:`fiberdt.physics.fiber3d.vv_critical_step`), between the
     largest diagonal entry and Gershgorin's bound; the vector by inverse
     iteration just above it (the Cholesky factor again)."""
-    from scipy.linalg import solveh_banded
-    from scipy.linalg.lapack import dpbtrf
-
     w = matrix.bandwidth
 
     def shifted(sigma):
         band = -matrix.band
         band[w] += sigma
-        return band
+        return Banded(band)
 
     def below_top(sigma):  # sigma below the largest eigenvalue: sigma I - K~ is not positive definite
-        return dpbtrf(shifted(float(sigma)), lower=0)[1] != 0
+        return not shifted(float(sigma)).positive_definite()
 
     low = float(matrix.band[w].max()) * (1.0 - EIGEN_RTOL)
     _, high = bisect_boundary(below_top, low, matrix.gershgorin() * (1.0 + EIGEN_RTOL), EIGEN_RTOL)
@@ -321,7 +316,7 @@ def _top_eigenpair(matrix: Banded) -> tuple[float, np.ndarray]:
     band = shifted(value * (1.0 + INVERSE_SHIFT))
     vector = np.ones(matrix.size) / math.sqrt(matrix.size)
     for _ in range(INVERSE_ITERATIONS):
-        vector = solveh_banded(band, vector)
+        vector = band.solve(vector)
         vector /= np.linalg.norm(vector)
     return value, vector
 

@@ -64,11 +64,12 @@ def _smallest_positive_real_root(coefficients: np.ndarray, upper: np.ndarray | N
     # so that round-off cannot turn a root at 0 into a tiny positive one.
     coefficients = coefficients.copy()
     lowest = np.argmax(coefficients != 0, axis=1)
-    for k in np.unique(lowest[lowest > 0]):
+    # sorted(set()), not np.unique: its first call imports numpy.ma (16 ms of a CLI run)
+    for k in sorted(set(lowest[lowest > 0].tolist())):
         shift = lowest == k
         coefficients[shift] = np.concatenate([coefficients[shift, k:], np.zeros((shift.sum(), k))], axis=1)
     degree = _trim_leading_zeros(coefficients)
-    for d in np.unique(degree):
+    for d in sorted(set(degree.tolist())):
         if d <= 0:
             continue
         idx = np.flatnonzero(degree == d)
