@@ -169,6 +169,20 @@ DENSE_MAX_PARTICLES = 2000
 FIBER3D_MAX_PARTICLES = {"euler": 1000, "vv_paper": 200}
 
 
+#: Most points of the DOE grid (E levels x beta levels). Every stage solves
+#: each point once per case and every table and figure holds each, and the
+#: plan hands every LIGGGHTS shard its points as a parameter: a 10000 x 10000
+#: grid left ``snakemake -n`` planning for hours.
+MAX_GRID_POINTS = 100_000
+#: Most LIGGGHTS bisections a study may plan (points x velocities x
+#: geometries x damping conventions x bonds; the default study has 5400).
+MAX_LIGGGHTS_BISECTIONS = 100_000
+#: CPU seconds per LIGGGHTS bisection, as the default study measured it here
+#: (660.6 CPU-s of shards for 5400 bisections; docs/liggghts.md): for the
+#: estimate the refusal gives.
+LIGGGHTS_BISECTION_CPU_S = 0.12
+
+
 def check_config(config: dict) -> None:
     """The checks of a schema-valid config that the schema cannot express:
     ordered and meaningful DOE ranges, solver-dependent size limits, a
@@ -188,6 +202,12 @@ def check_config(config: dict) -> None:
                 f"config key {key}: {spec['levels']} levels from {spec['start']:g} to {spec['stop']:g} are not distinct "
                 f"(the result tables tell levels apart to {LEVEL_RTOL:g} relative); widen the range or give levels: 1"
             )
+    grid = config["doe"]["youngs_modulus"]["levels"] * config["doe"]["damping"]["levels"]
+    if grid > MAX_GRID_POINTS:
+        raise ConfigError(
+            f"config keys doe.youngs_modulus.levels, doe.damping.levels: {grid:,} grid points is more than the limit of "
+            f"{MAX_GRID_POINTS:,} (each is solved once per case and held by every table and figure); use fewer levels"
+        )
     if not distinct_levels(config["liggghts"]["velocities"]):
         raise ConfigError(
             f"config key liggghts.velocities: two velocities closer than {LEVEL_RTOL:g} relative are one level to the result tables"
@@ -264,6 +284,14 @@ def check_study(config: dict, root: str | Path | None = None) -> Study:
     if problem is not None:
         raise ConfigError(f"config key doe.damping: {problem}")
     if study.liggghts.enabled:
+        bisections = len(study.liggghts_points()) * len(study.damping_masses) * len(study.liggghts_bonds)
+        if bisections > MAX_LIGGGHTS_BISECTIONS:
+            hours = bisections * LIGGGHTS_BISECTION_CPU_S / 3600.0
+            raise ConfigError(
+                f"config key liggghts: {bisections:,} LIGGGHTS bisections (grid x velocities x geometries x damping masses x "
+                f"bonds) is more than the limit of {MAX_LIGGGHTS_BISECTIONS:,}: about {hours:,.0f} CPU-hours at "
+                f"{LIGGGHTS_BISECTION_CPU_S} s each; use fewer levels, velocities, geometries or bonds"
+            )
         try:
             bond_parameters(Fiber(study.material, 1.0e9, 0.0, "full", study.liggghts.spheres), study.liggghts.setup.model)
         except ValueError as error:
