@@ -69,7 +69,12 @@ BAD = [
     ({"doe": {"youngs_modulus": {"start": 0.0, "stop": 2.0e9}}}, "config key doe.youngs_modulus.start: must lie in (0, 1e+13]"),
     # issue 24: a DOE infeasible here is refused with its reason, not planned for hours
     (
-        {"doe": {"youngs_modulus": {"start": 1e9, "stop": 1e10, "levels": 10000}, "damping": {"start": 0.0, "stop": 200.0, "levels": 10000}}},
+        {
+            "doe": {
+                "youngs_modulus": {"start": 1e9, "stop": 1e10, "levels": 10000},
+                "damping": {"start": 0.0, "stop": 200.0, "levels": 10000},
+            }
+        },
         "config keys doe.youngs_modulus.levels, doe.damping.levels: 100,000,000 grid points is more than the limit of 100,000",
     ),
     (

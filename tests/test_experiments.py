@@ -67,3 +67,26 @@ def test_a_fiber_style_bond_finds_the_checkouts_build(monkeypatch, built):
     else:
         make()
         assert experiments.os.environ[LIBRARY_VARIABLE] == built
+
+
+def test_a_fiber_s_prediction_is_solved_once_and_is_the_model_s_step(monkeypatch):
+    """Every velocity and geometry of a fiber asks for its prediction (a shard
+    holds all of them): solved once, the same numbers as a fresh solve."""
+    from fiberdt.liggghts import experiments
+    from fiberdt.physics.amplification import packaged_maps
+    from fiberdt.physics.material import Material
+    from fiberdt.study.settings import BisectionSettings, FiberSetup
+
+    glass = Material(radius=1e-3, density=2500.0, poisson=0.25)
+    setup = FiberSetup(bond="composite")
+    experiment = experiments.Experiment(None, packaged_maps("vv"), glass, setup, BisectionSettings())
+    solves = []
+    solve = experiments.critical_steps
+    monkeypatch.setattr(experiments, "critical_steps", lambda *a, **k: solves.append(a[1]) or solve(*a, **k))
+    fiber = experiment.fiber(5e9, 50.0, "full")
+    for families in (experiments.GEOMETRY_FAMILIES["oblique"], ("axial",), experiments.GEOMETRY_FAMILIES["head_on"]):
+        got = experiment.predicted(experiment.fiber(5e9, 50.0, "full"), families)
+        assert got == experiments.predicted_step(packaged_maps("vv"), fiber, families, setup.model, setup.bond)
+    assert len(solves) == 1 + 3  # the experiment's one solve, then the three fresh ones compared with
+    experiment.predicted(experiment.fiber(5e9, 50.0, "effective"), ("axial",))
+    assert len(solves) == 5  # another fiber is solved anew

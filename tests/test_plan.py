@@ -31,7 +31,10 @@ def test_shards_partition_the_liggghts_points():
     assert points[0] == (1e9, 0.0, 1.0, "head_on") and points[-1] == (2e9, 2.0, 100.0, "oblique")
     shards = [plan.shard_points(k) for k in range(plan.liggghts.shards)]
     assert sorted(p for s in shards for p in s) == sorted(points)
-    assert max(map(len, shards)) - min(map(len, shards)) <= 1
+    # every velocity and geometry of a fiber (E, beta) in one shard (its prediction is solved once), fibers dealt out evenly
+    fibers = [{(e, b) for e, b, _, _ in s} for s in shards]
+    assert sum(map(len, fibers)) == 2 * 3 and max(map(len, fibers)) - min(map(len, fibers)) <= 1
+    assert all(len(s) == 2 * 3 * len(f) for s, f in zip(shards, fibers, strict=True))
     with pytest.raises(ValueError, match="outside"):
         plan.shard_points(plan.liggghts.shards)
 

@@ -32,7 +32,7 @@ def edit(path, old: str, new: str) -> None:
             'format="%(asctime)s %(levelname)s %(name)s: %(message)s"',
             'format="%(asctime)s [%(levelname)s] %(name)s: %(message)s"',
         ),
-        ("src/fiberdt/study/config.py", "at most one shard per point", "no more shards than points"),
+        ("src/fiberdt/study/config.py", "shard per fiber (a shard runs", "shard per fiber (each shard runs"),
     ],
     ids=["version", "log format", "check message"],
 )

@@ -9,7 +9,7 @@ import json
 import os
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import pandas as pd
 
@@ -91,7 +91,11 @@ def predicted_step(
     """The exact step (s) of the 3D fiber of ``bond``'s eigen model (the
     composite one with the glued composition ``model``) over the mode
     ``families`` a case excites, and the family that sets it."""
-    steps = critical_steps(maps, fiber, bond, glued=model)
+    return binding_step(critical_steps(maps, fiber, bond, glued=model), families)
+
+
+def binding_step(steps, families) -> tuple[float, str]:
+    """The smallest of a fiber's family ``steps`` over ``families``, and its family."""
     step, family = min((getattr(steps, f), f) for f in families)
     return step, family
 
@@ -132,6 +136,7 @@ class Experiment:
     material: Material
     setup: FiberSetup
     settings: BisectionSettings
+    _predictions: dict = field(default_factory=dict, init=False, repr=False)
 
     def __post_init__(self) -> None:
         if self.setup.bond in FIBER_STYLE_BONDS and not os.environ.get(LIBRARY_VARIABLE):
@@ -254,8 +259,13 @@ class Experiment:
         return BisectionResult(result.dt_stable, result.dt_unstable, trials)
 
     def predicted(self, fiber: Fiber, families) -> tuple[float, str]:
-        """:func:`predicted_step` of ``fiber`` with this setup's bond."""
-        return predicted_step(self.maps, fiber, families, self.setup.model, self.setup.bond)
+        """:func:`predicted_step` of ``fiber`` with this setup's bond: the
+        fiber's steps solved once and kept (a DOE point asks for two
+        family sets, and every velocity and geometry of a fiber for them)."""
+        steps = self._predictions.get(fiber)
+        if steps is None:
+            steps = self._predictions[fiber] = critical_steps(self.maps, fiber, self.setup.bond, glued=self.setup.model)
+        return binding_step(steps, families)
 
     def run_points(
         self,

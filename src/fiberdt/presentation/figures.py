@@ -172,18 +172,27 @@ def _marker_outline(line: Line2D) -> list[np.ndarray]:
     return [poly * line.get_markersize() for poly in path.to_polygons(closed_only=False) if len(poly) > 1]
 
 
+def _distance_to_segments(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance of each point to the nearest of the segments ``a[k]``-``b[k]``."""
+    ab = b - a
+    length = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+    ap = points[:, None, :] - a[None]
+    t = np.clip(np.einsum("pij,ij->pi", ap, ab) / length, 0.0, 1.0)
+    nearest = a[None] + t[..., None] * ab[None]
+    return np.min(np.linalg.norm(points[:, None, :] - nearest, axis=2), axis=1)
+
+
 def _distance_to_polylines(points: np.ndarray, polylines: list[np.ndarray]) -> np.ndarray:
     """Distance of each point to the nearest segment of ``polylines``."""
     best = np.full(len(points), np.inf)
     for poly in polylines:
-        a, b = poly[:-1], poly[1:]
-        ab = b - a
-        length = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-        ap = points[:, None, :] - a[None]
-        t = np.clip(np.einsum("pij,ij->pi", ap, ab) / length, 0.0, 1.0)
-        nearest = a[None] + t[..., None] * ab[None]
-        best = np.minimum(best, np.min(np.linalg.norm(points[:, None, :] - nearest, axis=2), axis=1))
+        best = np.minimum(best, _distance_to_segments(points, poly[:-1], poly[1:]))
     return best
+
+
+#: Sample points per block of a vectorised coverage test (bounds the
+#: memory of points x outline segments).
+COVERAGE_BLOCK = 20000
 
 
 def _inside(points: np.ndarray, polylines: list[np.ndarray]) -> np.ndarray:
@@ -211,6 +220,10 @@ class _Drawn:
         self.outline = _marker_outline(line) if self.marker else []
         self.open = _is_open(line) if self.marker else True
         self.radius = (line.get_markersize() / 2 + self.stroke) if self.marker else 0.0
+        # no point farther than this from a marker's centre is inked (the
+        # nearest point of the outline is no farther than its farthest vertex)
+        vertices = max((float(np.linalg.norm(poly, axis=1).max()) for poly in self.outline), default=0.0)
+        self.extent = (vertices + max(self.stroke, 1e-9)) * (1 + 1e-9) + 1e-9
         self.path_width = line.get_linewidth() / 2 if _has_line(line) else 0.0
 
     def footprint(self) -> np.ndarray:
@@ -221,30 +234,51 @@ class _Drawn:
         return grid[self.covers_relative(grid)]
 
     def covers_relative(self, points: np.ndarray) -> np.ndarray:
-        """Whether a marker of this line centred on 0 inks each point."""
-        near = _distance_to_polylines(points, self.outline) <= max(self.stroke, 1e-9)
-        return near if self.open else near | _inside(points, self.outline)
-
-    def covers(self, points: np.ndarray, centre: np.ndarray, reach: float) -> np.ndarray:
-        """Whether this line (its markers and its path) inks each of
-        ``points``, which lie within ``reach`` of ``centre``."""
+        """Whether a marker of this line centred on 0 inks each point: within
+        half the stroke of its outline, or inside it if filled. Only points
+        within :attr:`extent` can be, and of a filled marker's only those
+        outside need the distances."""
         covered = np.zeros(len(points), dtype=bool)
-        if self.marker:
-            near = np.linalg.norm(self.positions - centre, axis=1) <= reach + self.radius
-            for other in self.positions[near]:
-                covered |= self.covers_relative(points - other)
-        if self.path_width and len(self.positions) > 1:
-            segments = self._segments_near(centre, reach + self.path_width)
-            if segments:
-                covered |= _distance_to_polylines(points, segments) <= self.path_width
+        candidates = np.flatnonzero(np.einsum("ij,ij->i", points, points) <= self.extent**2)
+        if not self.open:
+            inside = _inside(points[candidates], self.outline)
+            covered[candidates[inside]] = True
+            candidates = candidates[~inside]
+        near = _distance_to_polylines(points[candidates], self.outline) <= max(self.stroke, 1e-9)
+        covered[candidates[near]] = True
         return covered
 
-    def _segments_near(self, centre: np.ndarray, reach: float) -> list[np.ndarray]:
-        """The segments of the line's path whose bounding box comes within ``reach`` of ``centre``."""
+    def covers(self, footprint: np.ndarray, centres: np.ndarray, reach: float) -> np.ndarray:
+        """Whether this line (its markers and its path) inks each sample
+        ``footprint + centre`` (shape: centres x footprint); the footprint
+        lies within ``reach`` of 0. Every marker near a centre is tested on
+        the whole footprint at once (the checks of a figure took 25 s one
+        marker at a time)."""
+        covered = np.zeros((len(centres), len(footprint)), dtype=bool)
+        if self.marker:
+            distance = np.linalg.norm(centres[:, None, :] - self.positions[None, :, :], axis=2)
+            pairs = np.argwhere(distance <= reach + self.radius)  # (centre, marker) pairs that can touch
+            per_block = max(1, COVERAGE_BLOCK // max(len(footprint), 1))
+            for start in range(0, len(pairs), per_block):
+                block = pairs[start : start + per_block]
+                samples = footprint[None, :, :] + centres[block[:, 0]][:, None, :]
+                relative = samples - self.positions[block[:, 1]][:, None, :]
+                inked = self.covers_relative(relative.reshape(-1, 2)).reshape(len(block), len(footprint))
+                np.logical_or.at(covered, block[:, 0], inked)
+        if self.path_width and len(self.positions) > 1:
+            for k, centre in enumerate(centres):
+                a, b = self._segments_near(centre, reach + self.path_width)
+                if len(a):
+                    covered[k] |= _distance_to_segments(footprint + centre, a, b) <= self.path_width
+        return covered
+
+    def _segments_near(self, centre: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray]:
+        """The ends ``a``, ``b`` of the segments of the line's path whose
+        bounding box comes within ``reach`` of ``centre``."""
         a, b = self.positions[:-1], self.positions[1:]
         low, high = np.minimum(a, b) - reach, np.maximum(a, b) + reach
         near = np.all((low <= centre) & (centre <= high), axis=1)
-        return [np.stack([a[k], b[k]]) for k in np.flatnonzero(near)]
+        return a[near], b[near]
 
 
 def _covered_share(mine: _Drawn, later: list[_Drawn]) -> float:
@@ -252,15 +286,10 @@ def _covered_share(mine: _Drawn, later: list[_Drawn]) -> float:
     footprint = mine.footprint()
     if not len(footprint):
         return 0.0
-    covered = total = 0
-    for centre in mine.positions:
-        samples = footprint + centre
-        hit = np.zeros(len(samples), dtype=bool)
-        for other in later:
-            hit |= other.covers(samples, centre, mine.radius)
-        covered += int(hit.sum())
-        total += len(samples)
-    return covered / total
+    hit = np.zeros((len(mine.positions), len(footprint)), dtype=bool)
+    for other in later:
+        hit |= other.covers(footprint, mine.positions, mine.radius)
+    return int(hit.sum()) / hit.size
 
 
 def _style(line: Line2D) -> tuple:

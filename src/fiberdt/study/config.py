@@ -246,10 +246,10 @@ def check_config(config: dict) -> None:
             f"config key liggghts.chunk_max: {config['liggghts']['chunk_max']} steps is less than liggghts.chunk_steps "
             f"({config['liggghts']['chunk_steps']}); the longest chunk cannot be shorter than the first"
         )
-    points = config["doe"]["youngs_modulus"]["levels"] * config["doe"]["damping"]["levels"] * len(config["liggghts"]["velocities"])
-    if config["liggghts"]["enabled"] and config["liggghts"]["shards"] > points:
+    if config["liggghts"]["enabled"] and config["liggghts"]["shards"] > grid:
         raise ConfigError(
-            f"config key liggghts.shards: {config['liggghts']['shards']} shards for {points} DOE points; at most one shard per point"
+            f"config key liggghts.shards: {config['liggghts']['shards']} shards for {grid} fibers (E x beta levels); at most one "
+            "shard per fiber (a shard runs every velocity and geometry of its fibers)"
         )
 
 

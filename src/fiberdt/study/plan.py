@@ -441,10 +441,16 @@ class Study:
         return [(float(e), float(b), float(v), str(g)) for e, b, v, g in product]
 
     def shard_points(self, shard: int) -> list[tuple[float, float, float, str]]:
-        """The points of one shard: interleaved, so that neighbours (similar cost) go to different shards."""
+        """The points of one shard: every (velocity, geometry) of a fiber (E,
+        beta) goes to one shard, so that the shard computes the fiber's
+        prediction once (a fork prediction costs 27 ms); the fibers are
+        interleaved, so that neighbours (similar cost) go to different shards."""
         if not 0 <= shard < self.liggghts.shards:
             raise ValueError(f"shard index {shard} outside 0..{self.liggghts.shards - 1}")
-        return self.liggghts_points()[shard :: self.liggghts.shards]
+        per_fiber = len(self.liggghts.velocities) * len(self.liggghts.geometries)
+        points = self.liggghts_points()
+        fibers = range(shard, len(points) // per_fiber, self.liggghts.shards)
+        return [point for f in fibers for point in points[f * per_fiber : (f + 1) * per_fiber]]
 
     def blind_points(self) -> list[tuple[float, float, float, str]]:
         """The DOE points also bisected from the blind start (in every damping
