@@ -429,6 +429,68 @@ def test_paper_states_the_detector_bias_of_the_table():
     assert "(+0.30\\,\\% at 16000 steps)" in macros["DetectorEnough"]
 
 
+def test_liggghts_velocities_on_the_same_step_stay_visible_at_the_default_e_levels():
+    """The default study's E figure: 15 log-spaced E levels, where both
+    velocities of each geometry bisect to the same step and the geometries
+    to nearly the same one. Its 1 m/s (open) markers lay 51-56 % under the
+    100 m/s ones drawn after them."""
+    levels = np.geomspace(1e9, 1e10, 15)
+    step = {"head_on": 1.3, "crosswise": 1.0, "oblique": 1.02}
+    rows = [
+        {
+            "geometry": g,
+            "velocity": v,
+            "beta": 100.0,
+            "youngs_modulus": e,
+            "dt_crit": step[g] * 1e-9 * (1e10 / e) ** 0.5,
+            # the reference steps, three decades above, set the figure's y range
+            "dt_guo": 8e-7 * (1e10 / e) ** 0.5,
+            "dt_rayleigh": 2.7e-6 * (1e10 / e) ** 0.5,
+            "dt_hertz": 5e-6 * (1e10 / e) ** 0.4,
+        }
+        for g in step
+        for v in (1.0, 100.0)
+        for e in levels
+    ]
+    fig = figures.dt_vs_youngs_modulus({}, pd.DataFrame(rows), 100.0, 100.0)
+    assert figures.legend_problems(fig) == {}
+    plt.close(fig)
+
+
+def test_the_euler_chain_stays_visible_where_it_coincides_with_vv_exact():
+    """Damped Euler's axial-chain alpha equals VV exact's to 1e-5: its
+    markers lay 54-56 % under VV exact's in the default alpha figure."""
+    rows = []
+    for scheme, alpha in (("euler", 3.9), ("vv", 3.9), ("vv_paper", 2.8)):
+        for n in (10, 11, 100, 500):
+            rows.append(
+                {
+                    "method": "eigen",
+                    "system": "axial",
+                    "scheme": scheme,
+                    "n_particles": n,
+                    "alpha": alpha + 1e-3 * np.log(n),
+                    "ci_low": alpha - 0.01,
+                    "ci_high": alpha + 0.01,
+                    "damping_mass": "full",
+                    "fit": "linearized",
+                    "reference_step": "dt_guo",
+                    "identifiable": True,
+                }
+            )
+    # the 3D fibers: Guo's bond above; the fork's on the axial chain's values (its axial modes bind), dots at every N
+    for n in (2, 5, 10, 11, 20, 50, 100, 200, 500, 1000):
+        rows.append({**rows[0], "method": "fiber3d", "system": "guo", "scheme": "vv", "n_particles": n, "alpha": 6.2})
+        rows.append({**rows[0], "method": "fiber3d", "system": "fork", "scheme": "vv", "n_particles": n, "alpha": 3.9 + 1e-3 * np.log(n)})
+    for geometry in ("head_on", "crosswise", "oblique"):  # the fork's bond in LIGGGHTS, on the chain's value at N = 11
+        rows.append(
+            {**rows[0], "method": "liggghts", "system": geometry, "scheme": "vv", "n_particles": 11, "alpha": 3.9 + 1e-3 * np.log(11)}
+        )
+    fig = figures.alpha_vs_particles(pd.DataFrame(rows), None, "full")
+    assert figures.legend_problems(fig) == {}
+    plt.close(fig)
+
+
 def test_coinciding_liggghts_geometries_stay_visible():
     rows = [
         {"geometry": g, "velocity": v, "beta": b, "dt_crit": 1e-8 / (1 + b)}

@@ -74,6 +74,12 @@ REFERENCE_STYLE = {
 #: Sideways shift (points) between neighbouring series that often coincide
 #: (LIGGGHTS geometries and velocities, the detector's cases).
 DODGE = 3.0
+#: Marker size (points) of the Euler chain in the alpha figure: a ring
+#: around the 6-point VV exact triangle it coincides with.
+CHAIN_RING = 9.5
+#: Marker size (points) of the LIGGGHTS series: at :data:`DODGE` apart,
+#: neighbours of one DOE point stand side by side.
+LIGGGHTS_MARKER = 3.0
 #: The widest the dodged series of one axes may spread (points): with many
 #: series (17 rules) a fixed step drew a beta = 0 marker near beta = 25.
 DODGE_SPAN = 16.0
@@ -509,10 +515,12 @@ def _liggghts_points(ax, liggghts: pd.DataFrame, x: str, scale: float = 1.0) -> 
             ax,
             data[x] * scale,
             data.dt_crit,
-            {"marker": style["marker"], "color": style["color"], "size": 4.0, "fill": "none" if open_marker else "full"},
+            {"marker": style["marker"], "color": style["color"], "size": LIGGGHTS_MARKER, "fill": "none" if open_marker else "full"},
             f"LIGGGHTS {style['label']}, {velocity:g} m/s",
             transform=_dodged(ax, k, len(series)),
-            zorder=2.5,
+            # outlines over the filled markers beside them: a filled marker
+            # drawn later covered most of its open neighbour's ring
+            zorder=2.6 if open_marker else 2.5,
         )
         _within_limits(ax, data[x] * scale, data.dt_crit)
 
@@ -671,8 +679,11 @@ def alpha_vs_particles(
     for scheme in [s for s in STYLE if s in set(table[table.method == "eigen"].scheme)]:
         rows = table[(table.method == "eigen") & (table.scheme == scheme)].sort_values("n_particles")
         # the chain's markers open and larger than the 3D fiber's points:
-        # where the chain and a 3D fiber of the same N agree, both show
-        style = {**STYLE[scheme], "size": max(STYLE[scheme].get("size", 3.5), 6.0), "fill": "none"}
+        # where the chain and a 3D fiber of the same N agree, both show.
+        # Damped Euler's chain alpha is VV exact's to 1e-5: its ring is drawn
+        # wide enough to hold VV exact's triangle (corners at 0.71 x its size)
+        size = CHAIN_RING if scheme == "euler" else max(STYLE[scheme].get("size", 3.5), 6.0)
+        style = {**STYLE[scheme], "size": size, "fill": "none"}
         ax.plot(rows.n_particles, rows.alpha, linewidth=0.8, label=f"{style['label']}, axial chain", **_marker_style(style))
     for model, style in MODEL_STYLE.items():
         rows = table[(table.method == "fiber3d") & (table.system == model) & (table.scheme == "vv")]
