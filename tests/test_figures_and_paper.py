@@ -537,6 +537,7 @@ def test_chain_validation_reports_the_bracket_not_its_grid():
     assert "inside the final bracket at 2 of 3 point" in _validation_agreement(outside)
     tex = validation_table(rows)
     assert tex.count("-0.062") == 3 and tex.count("+0.12") == 3
+    assert "\\_" not in tex  # no raw column keys (damping\_mass) in the paper's table
 
 
 def test_the_safety_band_is_visible_around_one():
@@ -605,6 +606,23 @@ def test_the_3d_alpha_table_prints_each_fit_once():
     tex = paper_alpha_table(pd.DataFrame(rows), "fiber3d", "full", particles=[11])
     assert tex.count(" 11 ") == 1 and "6.2250" in tex and "infinite" in tex
     assert " 5 " not in tex
+
+
+def test_the_paper_s_alpha_tables_name_schemes_and_systems_as_the_text_does():
+    """Raw keys (vv\\_paper, head\\_on, guo) were the cells of the paper's alpha tables."""
+    from fiberdt.presentation.paper import alpha_table as paper_alpha_table
+
+    rows = [
+        {c: 0.5 for c in ALPHA_COLUMNS}
+        | {"method": method, "system": system, "scheme": scheme, "n_particles": 11, "damping_mass": "full"}
+        | {"reference_step": "dt_guo", "fit": "linearized", "n_points": 225, "alpha": 3.0}
+        for method, system, scheme in (("eigen", "axial", "vv_paper"), ("liggghts", "head_on", "vv"), ("fiber3d", "guo", "euler"))
+    ]
+    table = pd.DataFrame(rows)
+    text = "".join(paper_alpha_table(table, m, "full") for m in ("eigen", "liggghts", "fiber3d"))
+    assert "\\_" not in text
+    for label in ("VV closure", "VV exact", "Euler", "head-on", "Guo's"):
+        assert label in text
 
 
 def test_the_paper_sets_the_bonds_side_by_side():

@@ -1185,6 +1185,14 @@ ALPHA_PAPER_COLUMNS = [
 
 #: The fits' names in the paper's alpha tables (their captions spell them out).
 FIT_ABBREVIATIONS = {"linearized": "lin.", "nonlinear": "nonlin."}
+#: The bond models' and geometries' names in the paper's tables (the
+#: tables keep the keys: ``guo``, ``head_on``).
+SYSTEM_LABELS = {"guo": "Guo's", "composite": "composite", "fork": "fork's", "axial": "axial", "head_on": "head-on"}
+
+
+def system_label(system: str) -> str:
+    """A system key (bond model, geometry, chain) as the paper names it."""
+    return SYSTEM_LABELS.get(system, system.replace("_", " "))
 
 
 def alpha_table(
@@ -1201,7 +1209,11 @@ def alpha_table(
         rows = rows.sort_values("n_points", ascending=False, kind="stable").drop_duplicates(key).sort_index()
     frame = (
         alpha_cells(rows)[ALPHA_PAPER_COLUMNS]
-        .assign(n_particles=rows.n_particles.map(particle_count_label))
+        .assign(
+            n_particles=rows.n_particles.map(particle_count_label),
+            scheme=rows.scheme.map(lambda k: SCHEMES[k].label),
+            system=rows.system.map(system_label),
+        )
         # short fit names (the captions say them): with three bond models the
         # 3D table ran 6 pt past the text width
         .replace({"fit": FIT_ABBREVIATIONS, "alpha": {NOT_IDENTIFIABLE: "n.i."}})
@@ -1290,9 +1302,10 @@ def validation_table(validation: pd.DataFrame) -> str:
     brackets = validation_brackets(validation)
     frame["stable end (%)"] = 100 * brackets.low
     frame["unstable end (%)"] = 100 * brackets.high
+    frame = frame.rename(columns={"damping_mass": "damping mass", "dt_predicted": "predicted (s)"})
     return to_latex(
         frame,
-        {"beta": "{:g}", "dt_predicted": "{:.5e}", "stable end (%)": "{:+.3f}", "unstable end (%)": "{:+.3f}"},
+        {"beta": "{:g}", "predicted (s)": "{:.5e}", "stable end (%)": "{:+.3f}", "unstable end (%)": "{:+.3f}"},
     )
 
 
@@ -1308,7 +1321,7 @@ def fork_table(fork: pd.DataFrame) -> str:
         damped, undamped = group[group.beta > 0], group[group.beta == 0]
         rows.append(
             {
-                "bond": {"fork": "fork's", "guo": "Guo's"}.get(model, model),
+                "bond": system_label(model),
                 "formula": FORK_FORMULA_LABEL.get(formula, formula),
                 "damping mass": dm,
                 "undamped, max": undamped.formula_over_exact.max() if len(undamped) else float("nan"),
