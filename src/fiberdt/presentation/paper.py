@@ -947,12 +947,15 @@ def fork_other_convention(fork: pd.DataFrame, convention: str) -> str:
 
 
 def _safety_clause(rows: pd.DataFrame) -> str:
-    """``safe (at most 0.681 times the exact step)`` or ``unsafe at 87 % of
-    the damped points (up to 1.057 times the exact step)``, of damped rows."""
+    r"""``safe (at most 0.681 times the exact step)`` or ``unsafe at every
+    damped point for $N \ge 5$, safe at every one for $N$ = 2 and 3 (up to
+    1.057 times the exact step)``, of damped rows: where it is unsafe by N
+    (:func:`fork_verdict_phrase`; a share of the points is a property of
+    the grid of N, not of the formula)."""
     worst = ratio_text(float(rows.formula_over_exact.max()))
     if rows.safe.all():
         return f"safe (at most {worst} times the exact step)"
-    return f"unsafe at {100 * (~rows.safe).mean():.0f}\\,\\% of the damped points (up to {worst} times the exact step)"
+    return f"{fork_verdict_phrase(rows)} (up to {worst} times the exact step)"
 
 
 def fork_conclusion(fork: pd.DataFrame | None, damping_mass: str) -> str:
