@@ -176,3 +176,25 @@ def test_the_worker_meter_is_the_general_function():
         v, omega = rng.normal(size=x.shape), rng.normal(size=x.shape) * 1e3
         expected = vibration_energy(x, v, omega, mass, inertia, label)
         assert meter(x, v, omega) == pytest.approx(expected, rel=1e-10)
+
+
+@pytest.mark.liggghts
+@pytest.mark.slow
+@pytest.mark.parametrize("geometry", ["head_on", "oblique"])
+def test_leaving_a_fiber_s_own_pairs_out_of_the_neighbour_lists_changes_no_run(fork_oblique, geometry):
+    """The spheres of a fiber-style fiber touch their bonded neighbours with
+    a contact of zero stiffness, damping and friction: excluding those pairs
+    from the neighbour lists (the deck's FIBER_PAIR_EXCLUSION, a third faster
+    in head-on runs) leaves every run the same, to the last bit of its
+    largest energy ratio, stable or not."""
+    from fiberdt.liggghts.deck import FIBER_PAIR_EXCLUSION, run_request
+
+    worker, case, dt = fork_oblique
+    case = replace(case, geometry=geometry)
+    request = {"chunk": 20, "ke_tolerance": 1e-6, "chunk_growth": 1.1, "chunk_max": 1000}
+    for factor in (0.9, 1.05):
+        excluded = run_request(case, factor * dt, 3000, **request)
+        assert FIBER_PAIR_EXCLUSION in excluded["commands"]
+        included = {**excluded, "commands": [c for c in excluded["commands"] if c != FIBER_PAIR_EXCLUSION]}
+        a, b = worker.run(excluded), worker.run(included)
+        assert (a.verdict, a.steps, a.max_energy_ratio) == (b.verdict, b.steps, b.max_energy_ratio), (a, b)

@@ -290,7 +290,10 @@ def fiber_style_section(case: Case) -> BondSection:
     bond's section is the study's (``ro`` the bond radius ratio, ``ri`` 0),
     E the fiber's, G the material's shear modulus, beta the fiber's. The
     bonded neighbours touch, so their granular contact carries no load: it
-    gets no stiffness, damping, friction or rolling resistance."""
+    gets no stiffness, damping, friction or rolling resistance, and the
+    spheres of one fiber are left out of each other's neighbour lists (its
+    zero-force contacts, made and broken as the bonds vibrate, took a third
+    of a head-on run; the forces, and so every trajectory, are the same)."""
     fiber, material = case.fiber, case.fiber.material
     e = fiber.youngs_modulus
     stiffness = fiber.stiffness
@@ -298,6 +301,7 @@ def fiber_style_section(case: Case) -> BondSection:
         commands=(
             f"bond_style fiber model {case.bond_law} damping_mass {fiber.damping_mass}",
             f"bond_coeff 1 {material.bond_radius_ratio:.17g} 0 {e:.17g} {material.shear_modulus(e):.17g} {fiber.beta:.17g}",
+            FIBER_PAIR_EXCLUSION,
         ),
         kn=0.0,
         kt=0.0,
@@ -310,6 +314,10 @@ def fiber_style_section(case: Case) -> BondSection:
         shear_ratio=stiffness.shear / stiffness.axial,
     )
 
+
+#: Pairs of spheres of one fiber (molecule) in no neighbour list: a fiber
+#: of a fiber-style deck meets another fiber only (no self-contact).
+FIBER_PAIR_EXCLUSION = "neigh_modify exclude molecule all"
 
 #: ``rollingStiffness`` is one global value; with no rolling friction
 #: between any pair (``bond_style fiber`` decks) it moves nothing.
