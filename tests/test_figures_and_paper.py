@@ -576,9 +576,11 @@ def test_the_nearest_published_value_is_named_with_its_convention():
 
     table = pd.DataFrame(
         [
-            {"method": "liggghts", "published_alpha": 2.93, "damping_mass": "full", "reference_step": "dt_guo", "alpha_axial": 3.9},
+            {"method": "liggghts", "n_particles": 11, "published_alpha": 2.93, "damping_mass": "full", "reference_step": "dt_guo"}
+            | {"alpha_axial": 3.9},
             {
                 "method": "liggghts",
+                "n_particles": 11,
                 "published_alpha": 2.93,
                 "damping_mass": "effective",
                 "reference_step": "sqrt_me_k",
@@ -590,6 +592,8 @@ def test_the_nearest_published_value_is_named_with_its_convention():
     sentence = nearest_to_published(table, "liggghts")
     assert "3D fiber with Guo's bond" in sentence and "effective" in sentence and "3.0857" in sentence
     assert "+5.3" in sentence and sentence.endswith(".")
+    # the reconciliation compares at the published value's N only (a sweep's N = 3 lies nearer): say so
+    assert "at the published value's $N = 11$" in sentence
     assert nearest_to_published(table, "eigen") == ""  # no stray "n/a." after the sentence that says why
 
 
@@ -660,7 +664,7 @@ def test_the_paper_sets_the_bonds_side_by_side():
     # the other convention's points are not the primary convention's measurement (p. 10 had mixed them)
     other = doe.assign(dt_crit=[1.0, 1.5, 1.5], damping_mass="effective")
     doe = pd.concat([doe.assign(damping_mass=study.primary_damping_mass), other], ignore_index=True)
-    validation = pd.DataFrame({"rel_error": [0.0004, -0.0019, 0.0007]})
+    validation = validation_rows([-6.217e-4] * 3, [1.245e-3] * 3)
     blind = pd.DataFrame(
         [
             {"bond": "fork", "published_convention": True, "alpha_blind": 6.1, "alpha_bracketed": 6.0, "blind_over_bracketed": 0.1 / 6.0}
@@ -677,7 +681,7 @@ def test_the_paper_sets_the_bonds_side_by_side():
         published=published,
         eigen={"vv": eigen_doe("vv", 3.9)},
         bond_does={"composite": doe.assign(dt_crit=doe.dt_crit * 1.01), "fork": doe},
-        bond_validations={"composite": validation * 2, "fork": validation},
+        bond_validations={"composite": validation_rows([-1.24e-3] * 3, [6.2e-4] * 3), "fork": validation},
         blind_alpha=blind,
     )
     macros = macros_of(numbers(data))
@@ -687,7 +691,11 @@ def test_the_paper_sets_the_bonds_side_by_side():
     assert macros["AlphaPubGuoHeadOn"] == NOT_COMPUTED  # the study does not run it
     assert macros["MeasuredOverPredictedFork"] == "0.9990--1.0010"  # beta > 0 only
     assert macros["MeasuredOverPredictedComposite"] == "1.0090--1.0110"
-    assert macros["ValidationWorstFork"] == "0.19" and macros["ValidationWorstComposite"] == "0.38"
+    # the bracket, not "within 0.062 %" (the bisection's grid; the referee read it as an error)
+    assert macros["ValidationBracketFork"] == (
+        "inside the final bisection bracket at every point (stable end -0.062\\,\\%, unstable end +0.124\\,\\% of it)"
+    )
+    assert macros["ValidationBracketComposite"].startswith("inside the final bisection bracket at every point (stable end -0.124")
     assert macros["BlindAlphaFork"] == "6.1000" and macros["BlindBracketedAlphaFork"] == "6.0000"
     assert macros["BlindOverBracketedFork"] == "+1.67" and macros["BlindOverPublishedFork"] == f"{100 * (6.1 / 2.93 - 1):+.1f}"
     assert macros["BlindPointsFork"] == "12" and macros["BlindMaxStepDifferenceFork"] == "1.25"
@@ -1278,3 +1286,28 @@ def test_the_undamped_liggghts_steps_are_given_per_impact_velocity():
         {"velocity": [1.0, 1.0, 100.0, 100.0], "dt_crit": [0.9994, 0.9994, 0.894, 0.975], "dt_predicted": [1.0, 1.0, 1.0, 1.0]}
     )
     assert undamped_by_velocity(undamped) == "0.999 at 1\\,m/s and 0.894--0.975 at 100\\,m/s"
+
+
+def test_the_text_refers_to_every_figure_and_table(repo):
+    """A float the text never cites (Figs. 1, 2 and 7 and the LIGGGHTS alpha
+    table were not) leaves the reader to guess what it supports."""
+    tex = (repo / "paper" / "paper.tex").read_text()
+    labels = set(re.findall(r"\\label\{((?:fig|tab):[^}]+)\}", tex))
+    cited = set(re.findall(r"\\ref\{((?:fig|tab):[^}]+)\}", tex))
+    assert labels and labels <= cited, sorted(labels - cited)
+
+
+@pytest.mark.parametrize("geometry", ["head_on", "crosswise", "oblique"])
+def test_open_and_filled_liggghts_markers_look_different(geometry):
+    """Open (lowest velocity) and filled markers of one geometry: the open
+    one inks at most 0.8 of the filled one's footprint. The oblique collision's
+    filled plus ("P") inked 0.97 open at 3 pt: the two velocities looked alike."""
+    style = figures.GEOMETRY_STYLE[geometry]
+    fig, ax = plt.subplots()
+    rows = pd.DataFrame([{"geometry": geometry, "velocity": v, "beta": 1.0, "dt_crit": 1e-8} for v in (1.0, 100.0)])
+    figures._liggghts_points(ax, rows, "beta")
+    fig.draw_without_rendering()
+    drawn = {line.get_fillstyle(): figures._Drawn(ax, line, k) for k, line in enumerate(ax.get_lines())}
+    assert drawn.keys() == {"none", "full"} and style["marker"] == drawn["full"].line.get_marker()
+    assert len(drawn["none"].footprint()) <= 0.8 * len(drawn["full"].footprint())
+    plt.close(fig)

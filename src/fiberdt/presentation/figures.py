@@ -50,7 +50,8 @@ STYLE = {
 GEOMETRY_STYLE = {
     "head_on": {"color": "#CC79A7", "marker": "D", "label": "head-on"},
     "crosswise": {"color": "#D55E00", "marker": "v", "label": "crosswise"},
-    "oblique": {"color": "#56B4E9", "marker": "P", "label": "oblique"},
+    # a circle: the filled plus ("P") looked the same open and filled at 3 pt
+    "oblique": {"color": "#56B4E9", "marker": "o", "label": "oblique"},
 }
 #: Per 3D bond model: line style of its exact curve.
 MODEL_STYLE = {
@@ -80,6 +81,9 @@ CHAIN_RING = 9.5
 #: Marker size (points) of the LIGGGHTS series: at :data:`DODGE` apart,
 #: neighbours of one DOE point stand side by side.
 LIGGGHTS_MARKER = 3.0
+#: Edge width (points) of the LIGGGHTS series' open markers: at 3 pt a
+#: thicker ring leaves no hole, and open looks filled.
+OPEN_EDGE = 0.8
 #: The widest the dodged series of one axes may spread (points): with many
 #: series (17 rules) a fixed step drew a beta = 0 marker near beta = 25.
 DODGE_SPAN = 16.0
@@ -430,13 +434,16 @@ def _nearest(values, target: float) -> float:
 
 
 def _marker_style(style: dict) -> dict:
-    """``plot`` keywords of a marker style (``marker, color``, optional ``size, fill``)."""
-    return {
+    """``plot`` keywords of a marker style (``marker, color``, optional ``size, fill, edge``)."""
+    keywords = {
         "marker": style["marker"],
         "color": style["color"],
         "markersize": style.get("size", 3.5),
         "fillstyle": style.get("fill", "full"),
     }
+    if "edge" in style:
+        keywords["markeredgewidth"] = style["edge"]
+    return keywords
 
 
 def _marker(ax, x, y, style: dict, label: str, **kwargs):
@@ -515,7 +522,13 @@ def _liggghts_points(ax, liggghts: pd.DataFrame, x: str, scale: float = 1.0) -> 
             ax,
             data[x] * scale,
             data.dt_crit,
-            {"marker": style["marker"], "color": style["color"], "size": LIGGGHTS_MARKER, "fill": "none" if open_marker else "full"},
+            {
+                "marker": style["marker"],
+                "color": style["color"],
+                "size": LIGGGHTS_MARKER,
+                "fill": "none" if open_marker else "full",
+                **({"edge": OPEN_EDGE} if open_marker else {}),
+            },
             f"LIGGGHTS {style['label']}, {velocity:g} m/s",
             transform=_dodged(ax, k, len(series)),
             # outlines over the filled markers beside them: a filled marker

@@ -147,6 +147,20 @@ def validation_brackets(validation: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame({"low": low, "high": high, "width": high - low, "contains": (low <= 0) & (high >= 0)})
 
 
+def validation_bracket(validation: pd.DataFrame) -> str:
+    """Where the chain validation's prediction lies, in short: inside the
+    final bisection bracket at every point (or at k of n), with the
+    bracket's ends relative to it (its offsets are the bisection's grid,
+    not an error: "within 0.062 %" read as one)."""
+    brackets = validation_brackets(validation)
+    inside = int(brackets.contains.sum())
+    where = "at every point" if inside == len(brackets) else f"at {inside} of {len(brackets)} points"
+    return (
+        f"inside the final bisection bracket {where} (stable end {value_range(100 * brackets.low, '{:+.3f}', dash=' to ')}\\,\\%, "
+        f"unstable end {value_range(100 * brackets.high, '{:+.3f}', dash=' to ')}\\,\\% of it)"
+    )
+
+
 def _validation_agreement(validation: pd.DataFrame) -> str:
     """What the chain validation shows: whether the final bisection bracket
     (stable end, unstable end) contains the 3D prediction, and where its ends
@@ -581,8 +595,7 @@ def _bond_macros(data: PaperData) -> list[str]:
         measured = value_range(damped.dt_crit / damped.dt_predicted, "{:.4f}") if _present(damped) else NOT_COMPUTED
         lines.append(_macro(f"MeasuredOverPredicted{macro}", measured))
         validation = data.bond_validations.get(bond)
-        worst = f"{100 * validation.rel_error.abs().max():.2g}" if _present(validation) else NOT_COMPUTED
-        lines.append(_macro(f"ValidationWorst{macro}", worst))
+        lines.append(_macro(f"ValidationBracket{macro}", validation_bracket(validation) if _present(validation) else NOT_COMPUTED))
         rows = blind[(blind.bond == bond) & blind.published_convention] if blind is not None else pd.DataFrame()
         if convention is not None and len(rows):  # the first candidate convention
             rows = rows[(rows.damping_mass == convention[0]) & (rows.reference_step == convention[1])]
@@ -660,7 +673,8 @@ def nearest_to_published(reconciliation: pd.DataFrame, method: str) -> str:
         return ""
     gap, label, value, row = best
     return (
-        f"Of all this pipeline's alphas (models and measurements, every convention) the nearest to the published "
+        f"Of this pipeline's alphas at the published value's $N = {particle_count_label(row.n_particles)}$ (models and "
+        "measurements, every convention) the nearest to the published "
         f"{float(row.published_alpha):g} is {label} with the "
         f"{row.damping_mass} damping mass against {REFERENCE_LABELS[row.reference_step]}, {value:.4f} "
         f"({100 * gap:+.1f}\\,\\%)."
