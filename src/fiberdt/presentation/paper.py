@@ -1240,14 +1240,15 @@ def alpha_table(
                 # short headers: the table fits the text width at 8 pt
                 "ci_low": "CI low",
                 "ci_high": "CI high",
-                "adj_r2": "adj. R2 unc.",
-                "adj_r2_centered": "adj. R2 cent.",
+                # adjusted R^2, uncentered and centered (the captions say it)
+                "adj_r2": "R2 unc.",
+                "adj_r2_centered": "R2 cent.",
                 "worst_unsafe_residual": "worst unsafe",
             }
         )
     )
     formats = {"alpha": ALPHA_FORMATS["alpha"], "CI low": ALPHA_FORMATS["ci_low"], "CI high": ALPHA_FORMATS["ci_high"]}
-    formats |= {"adj. R2 unc.": "{:.5f}", "adj. R2 cent.": "{:.4f}", "worst unsafe": ALPHA_FORMATS["worst_unsafe_residual"]}
+    formats |= {"R2 unc.": "{:.5f}", "R2 cent.": "{:.4f}", "worst unsafe": ALPHA_FORMATS["worst_unsafe_residual"]}
     return to_latex(frame.reset_index(drop=True), formats)
 
 
