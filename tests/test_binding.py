@@ -69,4 +69,8 @@ def test_the_figure_draws_the_tables_rows(sweeps):
         rows = table[table.model == model]
         expected = sorted(zip(rows.beta, [position[n] for n in rows.n_particles], rows.crit_over_axial, strict=True))
         np.testing.assert_allclose(np.array(sorted(drawn), dtype=float), np.array(expected, dtype=float), rtol=1e-12)
+        # every ratio inside the colour scale (0.5 had clipped Guo's bond at N = 2, 0.461)
+        for collection in ax.collections:
+            low, high = collection.get_clim()
+            assert low <= table.crit_over_axial.min() and table.crit_over_axial.max() <= high
     plt.close(fig)

@@ -891,6 +891,8 @@ def binding_modes(table: pd.DataFrame, models: Sequence[str] | None = None) -> p
     fig, axes = _figure(3.2, ncols=len(models), width=max(len(models), 1) * COLUMN_WIDTH, sharey=True)
     colors = plt.get_cmap("viridis")
     image = None
+    # the colour scale spans the data (0.5 clipped Guo's bond at N = 2, 0.461), and at least 0.5 to 1
+    low = min(0.5, float(np.floor(20 * table.crit_over_axial.min()) / 20)) if len(table) else 0.5
     # finite fibers by size, the infinite fiber (N = inf) last; one row per N in every panel
     position = {n: k for k, n in enumerate(sorted(set(table.n_particles)))}
     for ax, model in zip(axes, models, strict=True):
@@ -904,8 +906,8 @@ def binding_modes(table: pd.DataFrame, models: Sequence[str] | None = None) -> p
                 [position[n] for n in rows.n_particles],
                 c=rows.crit_over_axial,
                 cmap=colors,
-                vmin=0.5,
-                vmax=1.0,
+                vmin=low,
+                vmax=max(1.0, float(table.crit_over_axial.max())),
                 marker=style["marker"],
                 s=22,
                 edgecolors="k",
