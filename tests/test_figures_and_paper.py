@@ -1311,3 +1311,14 @@ def test_open_and_filled_liggghts_markers_look_different(geometry):
     assert drawn.keys() == {"none", "full"} and style["marker"] == drawn["full"].line.get_marker()
     assert len(drawn["none"].footprint()) <= 0.8 * len(drawn["full"].footprint())
     plt.close(fig)
+
+
+def test_the_bisections_cost_is_given_per_bond():
+    """'5.1 runs per point, 13897 runs for 2700 points' was the composite
+    bond's DOE alone; the fork's DOE (13764 runs) went unmentioned."""
+    from fiberdt.presentation.paper import runs_by_bond
+
+    does = {"composite": pd.DataFrame({"runs": [5, 6, 5, 5]}), "fork": pd.DataFrame({"runs": [5, 5, 4]})}
+    assert runs_by_bond(does) == (
+        "5.2 runs per point with the composite bond (21 runs for 4 points) and 4.7 with the fork's bond (14 for 3)"
+    )

@@ -147,6 +147,22 @@ def validation_brackets(validation: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame({"low": low, "high": high, "width": high - low, "contains": (low <= 0) & (high >= 0)})
 
 
+def runs_by_bond(does: Mapping[str, pd.DataFrame]) -> str:
+    """The bisections' cost per bond: ``5.1 runs per point with the
+    composite bond (13897 runs for 2700 points) and 5.1 with the fork's bond
+    (13764 for 2700)`` (the first bond's figure alone read as the whole DOE's)."""
+    parts = []
+    for bond, doe in does.items():
+        if not _present(doe):
+            continue
+        runs, points = int(doe.runs.sum()), len(doe)
+        if not parts:
+            parts.append(f"{doe.runs.mean():.1f} runs per point with {BOND_LABEL[bond]} ({runs} runs for {points} points)")
+        else:
+            parts.append(f"{doe.runs.mean():.1f} with {BOND_LABEL[bond]} ({runs} for {points})")
+    return _list(parts, "{}") if parts else NOT_COMPUTED
+
+
 def validation_bracket(validation: pd.DataFrame) -> str:
     """Where the chain validation's prediction lies, in short: inside the
     final bisection bracket at every point (or at k of n), with the
@@ -462,9 +478,7 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
     if _present(doe):
         undamped, damped = doe[doe.beta == 0], doe[doe.beta > 0]
         lines += [
-            _macro("LiggghtsPoints", len(data.liggghts)),
-            _macro("LiggghtsRunsMean", f"{data.liggghts.runs.mean():.1f}"),
-            _macro("LiggghtsRunsTotal", int(data.liggghts.runs.sum())),
+            _macro("LiggghtsRuns", runs_by_bond(data.bond_does)),
             _macro("UndampedByVelocity", undamped_by_velocity(undamped)),
             _macro("MeasuredOffPredictedAll", within_percent(damped.dt_crit / damped.dt_predicted)),
         ]
@@ -472,9 +486,7 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
         lines += [
             _macro(m, NOT_COMPUTED)
             for m in (
-                "LiggghtsPoints",
-                "LiggghtsRunsMean",
-                "LiggghtsRunsTotal",
+                "LiggghtsRuns",
                 "UndampedByVelocity",
                 "MeasuredOffPredictedAll",
             )
