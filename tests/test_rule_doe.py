@@ -167,7 +167,8 @@ def test_the_papers_rule_macros_exist_with_and_without_the_stage(repo):
 def test_a_ratio_just_above_one_is_not_printed_as_one():
     from fiberdt.presentation.paper import ratio_text
 
-    assert [ratio_text(v) for v in (1.0004, 0.99996, 1.0, 1234.5, 0.04443)] == ["1.0004", "0.99996", "1", "1.23e+03", "0.0444"]
+    assert [ratio_text(v) for v in (1.0004, 0.99996, 1.0, 1234.5, 0.04443)] == ["1.0004", "0.99996", "1", "1230", "0.0444"]
+    assert [ratio_text(v) for v in (416.3, 100.2, 7794.0)] == ["416", "100", "7790"]  # not "416." or "7.79e+03"
 
 
 def test_the_fork_formulas_are_also_read_in_the_other_convention():

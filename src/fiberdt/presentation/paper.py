@@ -1406,6 +1406,8 @@ def ratio_text(value: float) -> str:
         return NOT_COMPUTED
     if value == 1.0:
         return "1"
+    if abs(value) >= 100:  # 416, 1660: "416." and "1.66e+03" read as typos
+        return f"{round(value, 2 - math.floor(math.log10(abs(value)))):.0f}"
     for digits in range(3, 10):
         text = f"{value:#.{digits}g}"
         if float(text) != 1.0:
