@@ -915,9 +915,12 @@ def test_costs_give_one_figure_per_method_with_its_clock():
         {"youngs_modulus": [1e9, 2e9], "beta": 1.0, "velocity": 1.0, "geometry": "head_on", "damping_mass": "full"}
         | {"wall_s": [0.9, 1.06], "runs": [5, 5]}
     )
-    blind = liggghts.iloc[:1].assign(wall_s=3.0, runs=18)
+    history = '[{"dt":2e-06,"stable":true,"steps":8001,"reason":"stable"}]'
+    blind = liggghts.iloc[:1].assign(wall_s=3.0, runs=18, verdict_history=history)
     costs = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, liggghts, blind)
     assert costs.method.is_unique
+    # the blind start's first guess as the runs took it (was typed: "(1e-6 s)")
+    assert costs[costs.method == "LIGGGHTS, blind start"].detail.iloc[0].startswith("first guess 2e-06 s; ")
     # the blind sample's points are counted as the paper counts them (per convention), not as rows
     both = pd.concat([blind, blind.assign(damping_mass="effective")], ignore_index=True)
     twice = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, liggghts, both)

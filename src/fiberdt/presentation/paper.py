@@ -1095,7 +1095,7 @@ COST_MACROS = {
     "CostModal": "eigen, modal solver",
     "CostDense": "eigen, dense solver",
     "CostLiggghts": "LIGGGHTS, bracketed start",
-    "CostBlind": "LIGGGHTS, blind start (1e-6 s)",
+    "CostBlind": "LIGGGHTS, blind start",
 }
 
 

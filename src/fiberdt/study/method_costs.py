@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pandas as pd
 
@@ -101,9 +103,11 @@ def method_costs(
                 "measured",
             )
             per_point = float(blind.wall_s.mean())
+            # the first guess as the runs took it (the first trial of a bisection), not a typed number
+            first_guess = json.loads(blind.verdict_history.iloc[0])[0]["dt"]
             add(
-                "LIGGGHTS, blind start (1e-6 s)",
-                f"a sample of {sample}; whole-DOE total extrapolated",
+                "LIGGGHTS, blind start",
+                f"first guess {first_guess:g} s; a sample of {sample}; whole-DOE total extrapolated",
                 len(liggghts),
                 per_point,
                 per_point * len(liggghts),
