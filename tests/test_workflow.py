@@ -127,9 +127,7 @@ def test_smoke_study_builds_the_3d_fiber_and_the_comparisons(smoke_run):
     assert {"model", "formula", "formula_over_exact", "safe"} <= set(fork.columns)
     assert set(fork.model) == {"fork", "guo"} and set(fork.formula) == {"getmindt", "examples"}
     costs = pd.read_csv(results / "tables" / "method_costs.csv")
-    assert {"eigen, modal solver", "eigen, dense solver", "LIGGGHTS, bracketed start", "LIGGGHTS, blind start"} <= set(
-        costs.method
-    )
+    assert {"eigen, modal solver", "eigen, dense solver", "LIGGGHTS, bracketed start", "LIGGGHTS, blind start"} <= set(costs.method)
     detector = pd.read_csv(results / "liggghts" / "composite" / "detector.csv")
     assert set(detector.case) == {"chain", "crosswise collision", "oblique collision"}
 
