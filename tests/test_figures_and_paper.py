@@ -1325,3 +1325,20 @@ def test_the_bisections_cost_is_given_per_bond():
     assert runs_by_bond(does) == (
         "5.2 runs per point with the composite bond (21 runs for 4 points) and 4.7 with the fork's bond (14 for 3)"
     )
+
+
+def test_fits_the_model_does_not_describe_are_named():
+    """Table 2 gave the fork's Euler fit at N = 100 as 3.9951 [3.981, 4.009]
+    with a centered R^2 of 0.386 and no word of warning."""
+    from fiberdt.presentation.paper import poor_fits
+
+    rows = []
+    for scheme, n, r2, identified in (("euler", 100, 0.385661, True), ("euler", 500, -59.5, False), ("vv", 100, 0.9999, True)):
+        rows.append(
+            {c: 0.5 for c in ALPHA_COLUMNS}
+            | {"method": "fiber3d", "system": "fork", "scheme": scheme, "n_particles": n, "damping_mass": "full"}
+            | {"reference_step": "dt_guo", "fit": "linearized", "adj_r2_centered": r2, "identifiable": identified}
+        )
+    text = poor_fits(pd.DataFrame(rows), "fiber3d", "full")
+    assert "fork's bond under Euler at $N = 100$ (0.386)" in text and "500" not in text and "VV exact" not in text
+    assert poor_fits(pd.DataFrame(rows), "fiber3d", "effective") == ""

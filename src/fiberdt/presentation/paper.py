@@ -366,7 +366,37 @@ def _fiber3d_macros(data: PaperData, dm: str) -> list[str]:
     for model, macro in MODEL_MACRO.items():
         lines += _fiber3d_model_macros(data.fiber3d.get((model, "vv", largest)), data.sweeps.get(model), macro)
     lines.append(_macro("EulerConclusion", euler_conclusion(data.fiber3d, largest)))
+    lines.append(_macro("PoorFitsThreeD", poor_fits(data.alpha, "fiber3d", dm)))
     return lines
+
+
+#: Below this centered adjusted R^2 the model 1/(1 + alpha beta) does not
+#: describe a fit's steps: its alpha and interval summarise steps it misses.
+POOR_FIT_R2 = 0.9
+
+
+def poor_fits(alpha: pd.DataFrame, method: str, damping_mass: str) -> str:
+    """The sentence (with its full stop) on the identified linearised fits
+    of ``method`` (against dt_Guo) whose centered adjusted R^2 is below
+    :data:`POOR_FIT_R2`; empty when there are none. A narrow interval on
+    such a fit (the fork's Euler fit at N = 100: centered R^2 0.386) read as
+    precision."""
+    if not _present(alpha) or "adj_r2_centered" not in alpha:
+        return ""
+    rows = alpha[(alpha.method == method) & (alpha.fit == "linearized") & (alpha.reference_step == "dt_guo")]
+    rows = rows[(rows.damping_mass == damping_mass) & (rows.adj_r2_centered < POOR_FIT_R2)]
+    rows = rows[[is_identified(r) for _, r in rows.iterrows()]]
+    if not len(rows):
+        return ""
+    cases = [
+        f"{system_label(r.system)} bond under {SCHEMES[r.scheme].label} at $N = {particle_count_label(r.n_particles)}$ "
+        f"({r.adj_r2_centered:.3f})"
+        for _, r in rows.sort_values(["system", "scheme", "n_particles"]).iterrows()
+    ]
+    return (
+        f"The model does not describe every fit: where the centered $R^2$ is below {POOR_FIT_R2:g} "
+        f"({_list(cases, '{}')}), $\\alpha$ and its interval summarise steps the formula misses, and give no safe step."
+    )
 
 
 def euler_conclusion(fiber3d: Mapping[tuple[str, str, int], pd.DataFrame], n: int) -> str:
