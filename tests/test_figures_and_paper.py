@@ -1340,5 +1340,5 @@ def test_fits_the_model_does_not_describe_are_named():
             | {"reference_step": "dt_guo", "fit": "linearized", "adj_r2_centered": r2, "identifiable": identified}
         )
     text = poor_fits(pd.DataFrame(rows), "fiber3d", "full")
-    assert "fork's bond under Euler at $N = 100$ (0.386)" in text and "500" not in text and "VV exact" not in text
+    assert "(the fork's bond under Euler at $N = 100$: 0.386)" in text and "500" not in text and "VV exact" not in text
     assert poor_fits(pd.DataFrame(rows), "fiber3d", "effective") == ""

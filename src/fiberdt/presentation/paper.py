@@ -389,8 +389,8 @@ def poor_fits(alpha: pd.DataFrame, method: str, damping_mass: str) -> str:
     if not len(rows):
         return ""
     cases = [
-        f"{system_label(r.system)} bond under {SCHEMES[r.scheme].label} at $N = {particle_count_label(r.n_particles)}$ "
-        f"({r.adj_r2_centered:.3f})"
+        f"the {system_label(r.system)} bond under {SCHEMES[r.scheme].label} at $N = {particle_count_label(r.n_particles)}$: "
+        f"{r.adj_r2_centered:.3f}"
         for _, r in rows.sort_values(["system", "scheme", "n_particles"]).iterrows()
     ]
     return (
