@@ -660,7 +660,7 @@ def test_the_paper_sets_the_bonds_side_by_side():
                     table = alpha_table([(method, "vv", 11, scale * (alpha + shift) + (dm == "effective"))], reference)
                     rows.append(table.assign(system=geometry, damping_mass=dm))
     alpha = pd.concat(rows, ignore_index=True)
-    doe = pd.DataFrame({"beta": [0.0, 2.0, 50.0], "dt_crit": [1.0, 1.001, 0.999], "dt_predicted": [0.9, 1.0, 1.0]})
+    doe = pd.DataFrame({"beta": [0.0, 2.0, 50.0], "velocity": 1.0, "dt_crit": [1.0, 1.001, 0.999], "dt_predicted": [0.9, 1.0, 1.0]})
     # the other convention's points are not the primary convention's measurement (p. 10 had mixed them)
     other = doe.assign(dt_crit=[1.0, 1.5, 1.5], damping_mass="effective")
     doe = pd.concat([doe.assign(damping_mass=study.primary_damping_mass), other], ignore_index=True)
@@ -691,6 +691,7 @@ def test_the_paper_sets_the_bonds_side_by_side():
     assert macros["AlphaPubGuoHeadOn"] == NOT_COMPUTED  # the study does not run it
     assert macros["MeasuredOverPredictedFork"] == "0.9990--1.0010"  # beta > 0 only
     assert macros["MeasuredOverPredictedComposite"] == "1.0090--1.0110"
+    assert macros["UndampedByVelocityFork"] == "1.111 at 1\\,m/s" and macros["UndampedByVelocityGuo"] == NOT_COMPUTED
     # the bracket, not "within 0.062 %" (the bisection's grid; the referee read it as an error)
     assert macros["ValidationBracketFork"] == (
         "inside the final bisection bracket at every point (stable end -0.062\\,\\%, unstable end +0.124\\,\\% of it)"

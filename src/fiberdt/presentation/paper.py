@@ -636,6 +636,9 @@ def _bond_macros(data: PaperData) -> list[str]:
         damped = doe[(doe.beta > 0) & (doe.damping_mass == data.study.primary_damping_mass)] if _present(doe) else None
         measured = value_range(damped.dt_crit / damped.dt_predicted, "{:.4f}") if _present(damped) else NOT_COMPUTED
         lines.append(_macro(f"MeasuredOverPredicted{macro}", measured))
+        # undamped per velocity, per bond: the fork's oblique impact at 100 m/s (0.807) went unreported
+        undamped = doe[(doe.beta == 0) & (doe.damping_mass == data.study.primary_damping_mass)] if _present(doe) else None
+        lines.append(_macro(f"UndampedByVelocity{macro}", undamped_by_velocity(undamped) if _present(undamped) else NOT_COMPUTED))
         validation = data.bond_validations.get(bond)
         lines.append(_macro(f"ValidationBracket{macro}", validation_bracket(validation) if _present(validation) else NOT_COMPUTED))
         rows = blind[(blind.bond == bond) & blind.published_convention] if blind is not None else pd.DataFrame()
