@@ -1102,10 +1102,12 @@ def test_the_fork_conclusion_follows_each_models_verdict():
     text = fork_conclusion(fork, "effective")
     own, guo, why = text.split(". ")[:3]
     assert (
-        "fork's own bond" in own and "\\texttt{getMinDt} is safe (at most 0.680 times" in own and "step is safe (at most 0.910 times" in own
+        "fork's own bond" in own
+        and "\\texttt{getMinDt} is safe at every damped point (at most 0.680 times" in own
+        and "step is safe at every damped point (at most 0.910 times" in own
     )
     # where it is unsafe by N, not a share of the points (a property of the grid of N)
-    assert "Guo's bond" in guo and "unsafe at 1 of 2 for $N$ = 5, unsafe at 1 of 2 for $N$ = 11 (up to 1.06 times" in guo
+    assert "Guo's bond" in guo and "unsafe at 1 of 2 for $N$ = 5, unsafe at 1 of 2 for $N$ = 11; at worst it is 1.06 times" in guo
     assert "of the damped points" not in text
     assert why.startswith("The verdicts differ by one term") and "100\\,\\% of these points for Guo's bond and at 0\\,\\%" in text
     # both unsafe: no sentence on why they differ

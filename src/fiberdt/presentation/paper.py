@@ -394,7 +394,7 @@ def poor_fits(alpha: pd.DataFrame, method: str, damping_mass: str) -> str:
         for _, r in rows.sort_values(["system", "scheme", "n_particles"]).iterrows()
     ]
     return (
-        f"The model does not describe every fit: where the centered $R^2$ is below {POOR_FIT_R2:g} "
+        f"The model does not describe every fit: where the linearised fit's centered $R^2$ is below {POOR_FIT_R2:g} "
         f"({_list(cases, '{}')}), $\\alpha$ and its interval summarise steps the formula misses, and give no safe step."
     )
 
@@ -1013,8 +1013,9 @@ def _safety_clause(rows: pd.DataFrame) -> str:
     the grid of N, not of the formula)."""
     worst = ratio_text(float(rows.formula_over_exact.max()))
     if rows.safe.all():
-        return f"safe (at most {worst} times the exact step)"
-    return f"{fork_verdict_phrase(rows)} (up to {worst} times the exact step)"
+        return f"safe at every damped point (at most {worst} times the exact step)"
+    # the worst ratio belongs to the unsafe points, not to the last clause of the phrase (a referee read it so)
+    return f"{fork_verdict_phrase(rows)}; at worst it is {worst} times the exact step"
 
 
 def fork_conclusion(fork: pd.DataFrame | None, damping_mass: str) -> str:
