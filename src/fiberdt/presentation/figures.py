@@ -43,7 +43,7 @@ STYLE = {
     "vv": {"color": "#009E73", "label": SCHEMES["vv"].label, "marker": "^", "size": 3.5, "fill": "full"},
     "liggghts": {"color": "#CC79A7", "label": "LIGGGHTS", "marker": "D", "size": 4.0, "fill": "full"},
     "fiber3d_guo": {"color": "0.15", "label": "3D fiber, Guo's bond (VV exact)", "marker": "v", "size": 5.0, "fill": "none"},
-    "fiber3d_composite": {"color": "0.45", "label": "3D fiber, LIGGGHTS bond (VV exact)", "marker": "P", "size": 3.0, "fill": "full"},
+    "fiber3d_composite": {"color": "0.45", "label": "3D fiber, composite bond (VV exact)", "marker": "P", "size": 3.0, "fill": "full"},
     "fiber3d_fork": {"color": "#D55E00", "label": "3D fiber, the fork's bond (VV exact)", "marker": "X", "size": 3.0, "fill": "full"},
 }
 #: Per LIGGGHTS geometry: colour and marker.
@@ -56,7 +56,7 @@ GEOMETRY_STYLE = {
 #: Per 3D bond model: line style of its exact curve.
 MODEL_STYLE = {
     "guo": {"color": "0.15", "linestyle": "-", "label": "3D fiber, Guo's bond"},
-    "composite": {"color": "0.15", "linestyle": "--", "label": "3D fiber, LIGGGHTS bond"},
+    "composite": {"color": "0.15", "linestyle": "--", "label": "3D fiber, composite bond"},
     "fork": {"color": "#D55E00", "linestyle": ":", "label": "3D fiber, the fork's bond"},
 }
 #: The families of the 3D fiber: marker per binding mode.

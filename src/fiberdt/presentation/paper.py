@@ -543,7 +543,7 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
         lines += [
             _macro("VelocityWithinOne", f"{(values.percent_difference.abs() < 1).mean() * 100:.0f}"),
             _macro("VelocityMaxDamped", _fmt(float(damped.max()) if len(damped) else None, "{:.2g}")),
-            _macro("VelocityMaxUndamped", _fmt(float(undamped.max()) if len(undamped) else None, "{:.2g}")),
+            _macro("VelocityMaxUndamped", _fmt(float(undamped.max()) if len(undamped) else None, "{:.3g}")),
         ]
     else:
         lines += [_macro(m, NOT_COMPUTED) for m in ("VelocityWithinOne", "VelocityMaxDamped", "VelocityMaxUndamped")]
