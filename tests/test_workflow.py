@@ -105,7 +105,9 @@ def test_smoke_study_builds_the_liggghts_results(smoke_run):
     assert list(validation.columns) == VALIDATION_COLUMNS
     assert (validation.rel_error.abs() < 0.02).all()
     log = (smoke_run / "results" / "logs" / "liggghts_shard" / "composite" / "full" / "shard0of2.log").read_text()
-    assert log.count("INFO fiberdt: point ") == points // 4
+    # shard 0 of 2 holds every velocity and geometry of fibers 0, 2, 4, ... of the 3 x 5 (E, beta)
+    per_fiber = len(config["liggghts"]["velocities"]) * len(geometries)
+    assert log.count("INFO fiberdt: point ") == len(range(0, 3 * 5, 2)) * per_fiber
 
 
 def test_smoke_study_builds_the_3d_fiber_and_the_comparisons(smoke_run):
