@@ -163,18 +163,27 @@ def runs_by_bond(does: Mapping[str, pd.DataFrame]) -> str:
     return _list(parts, "{}") if parts else NOT_COMPUTED
 
 
+def _bracket_summary(validation: pd.DataFrame) -> tuple[pd.DataFrame, str, str]:
+    """The chain validation's brackets (:func:`validation_brackets`), where
+    they contain the prediction (``every point``, ``2 of 3 points``) and
+    their ends relative to it (``stable end -0.062 %, unstable end +0.124 %``)."""
+    brackets = validation_brackets(validation)
+    inside = int(brackets.contains.sum())
+    where = "every point" if inside == len(brackets) else f"{inside} of {len(brackets)} points"
+    ends = (
+        f"stable end {value_range(100 * brackets.low, '{:+.3f}', dash=' to ')}\\,\\%, "
+        f"unstable end {value_range(100 * brackets.high, '{:+.3f}', dash=' to ')}\\,\\%"
+    )
+    return brackets, where, ends
+
+
 def validation_bracket(validation: pd.DataFrame) -> str:
     """Where the chain validation's prediction lies, in short: inside the
     final bisection bracket at every point (or at k of n), with the
     bracket's ends relative to it (its offsets are the bisection's grid,
     not an error: "within 0.062 %" read as one)."""
-    brackets = validation_brackets(validation)
-    inside = int(brackets.contains.sum())
-    where = "at every point" if inside == len(brackets) else f"at {inside} of {len(brackets)} points"
-    return (
-        f"inside the final bisection bracket {where} (stable end {value_range(100 * brackets.low, '{:+.3f}', dash=' to ')}\\,\\%, "
-        f"unstable end {value_range(100 * brackets.high, '{:+.3f}', dash=' to ')}\\,\\% of it)"
-    )
+    _, where, ends = _bracket_summary(validation)
+    return f"inside the final bisection bracket at {where} ({ends} of it)"
 
 
 def _validation_agreement(validation: pd.DataFrame) -> str:
@@ -182,15 +191,11 @@ def _validation_agreement(validation: pd.DataFrame) -> str:
     (stable end, unstable end) contains the 3D prediction, and where its ends
     lie relative to it. The measured step is the bracket's stable end, so
     its offset is the bisection's grid, not an error of the prediction."""
-    brackets = validation_brackets(validation)
-    inside = int(brackets.contains.sum())
-    where = "every" if inside == len(brackets) else f"{inside} of {len(brackets)}"
+    brackets, where, ends = _bracket_summary(validation)
     return (
-        f"to the bisection's resolution: the prediction lies inside the final bracket at {where} point{'' if where == 'every' else 's'} "
-        f"(stable end {value_range(100 * brackets.low, '{:+.3f}', dash=' to ')}\\,\\%, unstable end "
-        f"{value_range(100 * brackets.high, '{:+.3f}', dash=' to ')}\\,\\% of the prediction; the bracket spans "
-        f"{value_range(100 * brackets.width, '{:.2f}', dash=' to ')}\\,\\% of the step), so the chain confirms the prediction "
-        "to that width and no finer"
+        f"to the bisection's resolution: the prediction lies inside the final bracket at {where} ({ends} of the prediction; "
+        f"the bracket spans {value_range(100 * brackets.width, '{:.2f}', dash=' to ')}\\,\\% of the step), so the chain "
+        "confirms the prediction to that width and no finer"
     )
 
 
