@@ -23,12 +23,7 @@ for var, sub in (
     os.environ.setdefault(var, str(_CACHE / sub))
 os.environ.setdefault("PIP_CACHE_DIR", str(_CACHE / "pip"))
 
-from hypothesis import settings  # noqa: E402
-
-settings.register_profile("default", deadline=None, max_examples=40, database=None, derandomize=True)
-# `make test-fast`: the same properties on fewer examples (`make test` draws them all)
-settings.register_profile("fast", parent=settings.get_profile("default"), max_examples=8)
-settings.load_profile("default")
+import hypothesis_profiles  # noqa: E402, F401  (registers the `default` and `fast` profiles)
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -13,6 +13,7 @@ import math
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from hypothesis_profiles import examples
 
 from fiberdt import Fiber, Material, critical_time_step
 from fiberdt.cli import main
@@ -108,7 +109,7 @@ TREES = st.recursive(
 )
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(300), deadline=None)
 @given(TREES)
 def test_random_formulas_agree_with_python(tree):
     text, value = tree

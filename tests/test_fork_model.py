@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from hypothesis_profiles import examples
 from stepping import growth_rate
 
 from fiberdt.physics.banded import Banded, GeneralBanded
@@ -130,8 +131,10 @@ def test_the_fork_is_a_bond_model_of_the_library():
     assert terms.lever == GLASS.radius
 
 
-@pytest.mark.parametrize("n", [2, 3, 11])
-@pytest.mark.parametrize("damping_mass", ["full", "effective"])
+# 20000 steps each: `make test-fast` steps the 3-sphere fiber with the fork's
+# effective-mass dashpots, `make test` every size and damping mass
+@pytest.mark.parametrize("n", [pytest.param(2, marks=pytest.mark.slow), 3, pytest.param(11, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("damping_mass", [pytest.param("full", marks=pytest.mark.slow), "effective"])
 @pytest.mark.parametrize("scheme", ["euler", "vv_paper", "vv"])
 def test_direct_stepping_of_the_whole_fork_fiber(maps, n, damping_mass, scheme):
     """Stable at 0.99 and unstable at 1.01 times the step. The binding mode
@@ -157,7 +160,7 @@ def test_each_block_is_the_dense_solve_of_the_whole_fork_fiber(maps, n, damping_
         assert critical_steps(maps[scheme], f, "fork", solver).dt_crit == pytest.approx(whole, rel=1e-9), solver
 
 
-@settings(max_examples=40, deadline=None)
+@settings(deadline=None)
 @given(
     n=st.integers(2, 30),
     beta=st.one_of(st.just(0.0), st.floats(0.1, 200.0)),
@@ -191,7 +194,7 @@ def test_without_its_moment_the_shear_dashpot_damps_bending_less(maps, beta):
         assert fork.axial == guo.axial and fork.twist == guo.twist
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(25), deadline=None)
 @given(n=st.integers(2, 40), beta=st.floats(0.0, 200.0), damping_mass=st.sampled_from(["full", "effective"]))
 def test_the_infinite_fork_fiber_bounds_every_finite_one_for_vv(maps, n, beta, damping_mass):
     finite = critical_steps(maps["vv"], fiber(beta, n, damping_mass), "fork").dt_crit
@@ -199,7 +202,7 @@ def test_the_infinite_fork_fiber_bounds_every_finite_one_for_vv(maps, n, beta, d
     assert infinite <= finite * (1 + 1e-9)
 
 
-@pytest.mark.parametrize("beta", [0.1, 1.0, 10.0])
+@pytest.mark.parametrize("beta", [pytest.param(0.1, marks=pytest.mark.slow), 1.0, pytest.param(10.0, marks=pytest.mark.slow)])
 def test_the_infinite_fork_fiber_bounds_long_ones_and_they_approach_it(maps, beta):
     infinite = infinite_fiber_steps(maps["vv"], fiber(beta, None), "fork").dt_crit
     for n in (1000, 10000):
@@ -298,7 +301,7 @@ def test_the_mirror_still_splits_the_forks_bending_block():
     assert np.abs(odd.T @ b @ even).max() < 1e-12 * np.abs(b).max()
 
 
-@pytest.mark.parametrize("model", ["guo", "fork"])
+@pytest.mark.parametrize("model", [pytest.param("guo", marks=pytest.mark.slow), "fork"])  # 20000 steps each
 @pytest.mark.parametrize("scheme", ["euler", "vv"])
 def test_a_clamped_end_is_the_fixed_sphere_of_direct_stepping(maps, model, scheme):
     """A cantilever (sphere 0 held, as `fix freeze` holds it): every family

@@ -33,6 +33,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis_jsonschema import from_schema
+from hypothesis_profiles import examples
 from workflow_helpers import SMOKE, copy_repository, snakemake
 from workflow_helpers import refusal as plan_refusal
 
@@ -575,7 +576,9 @@ def _accepted_study_fits_alpha(study) -> None:
     assert table.identifiable.all(), table[["reference_step", "fit", "alpha", "signal_to_noise"]]
 
 
-STRATEGY_SETTINGS = settings(max_examples=150, deadline=None, database=None, derandomize=True, suppress_health_check=list(HealthCheck))
+STRATEGY_SETTINGS = settings(
+    max_examples=examples(150), deadline=None, database=None, derandomize=True, suppress_health_check=list(HealthCheck)
+)
 
 
 @STRATEGY_SETTINGS

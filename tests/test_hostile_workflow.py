@@ -243,6 +243,7 @@ def _wait_for(predicate, seconds: float, step: float = 0.1) -> bool:
     return predicate()
 
 
+@pytest.mark.slow  # seconds of deliberate waiting
 @pytest.mark.parametrize(("how", "run"), [("plain subprocess", PLAIN), ("tied", TIED)])
 def test_a_killed_job_takes_its_grandchildren_with_it(tmp_path, how, run):
     """Before: build_paper.py ran latexmk with subprocess.run; killed, it
@@ -296,6 +297,7 @@ with folder_lock({folder!r}):
 """
 
 
+@pytest.mark.slow  # seconds of deliberate waiting
 def test_one_build_at_a_time_per_folder(tmp_path):
     """Before: a quick rerun could put two latexmk in one build folder. After:
     the second build waits for the folder until the first is done, or killed."""

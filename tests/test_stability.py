@@ -163,7 +163,8 @@ def _first_crossing_by_scan(mode_maps, zeta, x_max=4.0, points=4000):
     return hi
 
 
-@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.3, 0.7, 1.0, 2.5, 8.0])
+# a second each: `make test-fast` scans an under- and an over-damped mode, `make test` all seven
+@pytest.mark.parametrize("zeta", [*(pytest.param(z, marks=pytest.mark.slow) for z in (0.0, 0.05, 0.7, 1.0, 8.0)), 0.3, 2.5])
 def test_vv_paper_mode_bound_equals_spectral_radius_scan(maps, zeta):
     """The slides' closure has no closed form here: its bound (roots of the
     derived cubic and quartic conditions, pruned by Descartes' rule) against

@@ -16,12 +16,11 @@ paths) is :mod:`fiberdt.study.plan`.
 from __future__ import annotations
 
 import copy
+import functools
 import math
 import re
 from collections.abc import Iterator
 from pathlib import Path
-
-import yaml
 
 from ..files import MAX_CONFIG_BYTES, ConfigError, read_study_file
 from ..physics.bonds import bond_parameters
@@ -116,8 +115,18 @@ def _defaults_validator(schema: dict):
 
 
 def load_schema(schema_path: str | Path = SCHEMA_PATH) -> dict:
-    """The study schema as a mapping."""
-    return yaml.safe_load(Path(schema_path).read_text())
+    """The study schema as a mapping (a copy the caller may change)."""
+    path = Path(schema_path).resolve()
+    stat = path.stat()
+    return copy.deepcopy(_parsed_schema(path, stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=4)
+def _parsed_schema(path: Path, mtime_ns: int, size: int) -> dict:
+    """The schema read once per version of the file, as strictly as a config
+    (libyaml's parser): PyYAML's pure-Python one took 75 ms a call, and every
+    :func:`validate_config` asks for it."""
+    return read_study_file(path, "schema")
 
 
 def non_finite_numbers(data, path=()) -> Iterator[tuple[tuple, float]]:
