@@ -64,10 +64,11 @@ test: setup
 # The unit tests alone, in under a minute on two cores: no workflow run or
 # parse, no LIGGGHTS run, no long solver sweep or deliberate wait (markers
 # slow and workflow), the property tests on fewer examples (hypothesis
-# profile fast), one worker per core (pytest-xdist), each with one BLAS
+# profile fast), one worker per core (pytest-xdist; an idle worker takes
+# tests queued for the other, worksteal), each with one BLAS
 # thread (two workers of two threads each on two cores took 15 % longer).
 test-fast: setup
-	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -m "not slow and not workflow" --hypothesis-profile fast -q -n auto
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -m "not slow and not workflow" --hypothesis-profile fast -q -n auto --dist worksteal
 
 # The smoke study through SLURM on a private single-node cluster (installs
 # slurmctld, slurmd, munge), compared with a local run, every SLURM job's

@@ -10,6 +10,8 @@ import re
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from fiberdt.study import paths
 from fiberdt.study.config import validate_config
@@ -235,3 +237,34 @@ def test_only_the_plan_and_the_checks_read_the_raw_config():
         if RAW_LOOKUP.search(path.read_text()):
             readers.add(str(path.relative_to(REPO)))
     assert readers == {"src/fiberdt/study/plan.py", "src/fiberdt/study/config.py"}
+
+
+@settings(deadline=None)
+@given(
+    base=st.lists(st.floats(0.0, 1e10), min_size=1, max_size=30),
+    nudges=st.lists(st.sampled_from([0.0, 1e-12, 5e-10, 1e-9, 2e-9, 1e-6]), min_size=1, max_size=30),
+    infinite=st.integers(0, 2),
+)
+def test_distinct_levels_is_the_whole_matrix_of_same_levels(base, nudges, infinite):
+    """The neighbours-only check against its definition: no two levels the
+    same by same_levels (every pair, both ways), here with levels nudged to
+    within the tolerance, on it and past it, and infinite ones."""
+    import numpy as np
+
+    from fiberdt.study.design import distinct_levels, same_levels
+
+    values = np.array([*base, *(b * (1 + n) for b, n in zip(base, nudges, strict=False)), *[math.inf] * infinite])
+    rng = np.random.default_rng(len(values))
+    values = rng.permutation(values)
+    whole = int(same_levels(values, values).sum()) == values.size
+    assert distinct_levels(values) == whole
+
+
+def test_distinct_levels_of_the_schemas_largest_factor():
+    """10000 levels (the schema's limit): the whole matrix was 800 MB."""
+    import numpy as np
+
+    from fiberdt.study.design import distinct_levels
+
+    assert distinct_levels(np.linspace(0.0, 200.0, 10000))
+    assert not distinct_levels(np.r_[np.linspace(1.0, 200.0, 9999), 200.0 * (1 + 1e-10)])
