@@ -121,6 +121,17 @@ def test_latex_export_has_every_block():
     assert r"\geq 0" in text
 
 
+@pytest.mark.parametrize("scheme", ["euler", "vv_paper", "vv"])
+def test_the_matrices_are_named_as_the_tables_name_the_scheme(scheme):
+    """A^{VV closure}, not the config key A^{vv_paper}."""
+    from fiberdt.physics.schemes import SCHEMES
+
+    text = to_latex(derive_scheme(scheme))
+    name = SCHEMES[scheme].label.replace(" ", r"\ ")
+    assert f"A^{{\\mathrm{{{name}}}}}_{{11}}" in text and f"M^{{\\mathrm{{{name}}}}} =" in text
+    assert r"\_" not in text.split("\n", 2)[2]  # past the two comment lines, which name the scheme by its key
+
+
 def test_the_chain_system_of_three_spheres_is_the_slides_matrix():
     """The rows of [W B] printed on the slides (docs/method.md, section 3)."""
     from fiberdt.symbolic.derivation import chain_system_latex, chain_system_matrix

@@ -708,7 +708,7 @@ def test_the_paper_sets_the_bonds_side_by_side():
     body = [line for line in table.splitlines() if line.startswith(("head-on", "crosswise", "oblique"))]
     assert len(body) == 3 * 2 * 2
     # head-on, full, dt_guo: composite 1.25, fork 2.5
-    assert re.split(r"\s*&\s*|\s*\\\\", body[0])[:5] == ["head-on", "full", "dt\\_Guo", "1.2500", "2.5000"]
+    assert re.split(r"\s*&\s*|\s*\\\\", body[0])[:5] == ["head-on", "full", r"$\Delta t_{\mathrm{Guo}}$", "1.2500", "2.5000"]
 
 
 def test_reconciliation_has_a_column_per_liggghts_bond_and_geometry():
@@ -1051,7 +1051,7 @@ def test_the_wide_tables_are_split_or_wrapped_to_fit_at_8pt():
     assert tex.count("3D guo") == 1 and tex.count("crosswise") == 1
     lines = [line for line in tex.splitlines() if line.startswith(("composite bond", "fork's bond"))]
     cells = [c.strip() for c in lines[0].removesuffix("\\\\").split("&")]
-    assert cells == ["composite bond", "full", "dt\\_Guo", "inferred", "2.500", "2.500", "2.500"]
+    assert cells == ["composite bond", "full", r"$\Delta t_{\mathrm{Guo}}$", "inferred", "2.500", "2.500", "2.500"]
     assert lines[1].startswith("fork's bond") and lines[1].count("2.750") == 3 and len(lines) == 2
     costs = pd.DataFrame(
         [
@@ -1141,6 +1141,15 @@ def test_where_bending_binds_is_said_from_the_levels():
     assert binding_betas_phrase(betas, []) == "at no $\\beta$ of the DOE"
     assert binding_betas_phrase(betas, [0.0]) == "at $\\beta$ = 0 only"
     assert binding_betas_phrase(betas, [0.0, 10.0, 30.0, 40.0]) == "at 4 of 5 $\\beta$ levels, from 0 to 40"
+
+
+def test_an_at_most_bound_is_rounded_up():
+    """The default study's free fiber: 3.04e-16 printed "at most 3e-16"."""
+    from fiberdt.presentation.paper import rounded_up, within_percent
+
+    assert rounded_up(3.0444e-16, 2) == pytest.approx(3.1e-16) and rounded_up(3e-16, 2) == pytest.approx(3e-16)
+    assert rounded_up(0.68101, 3) == pytest.approx(0.682) and rounded_up(0.681, 3) == pytest.approx(0.681)
+    assert within_percent([1.0119, 0.99]) == "1.2" and within_percent([1.0]) == "0"
 
 
 def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():

@@ -21,3 +21,13 @@ def test_latex_escapes_what_latex_would_read_as_markup():
     assert r"diff. (\%) & fit\_name \\" in tex
     assert r"+1.50 & a\&b \\" in tex
     assert "(%)" not in tex
+
+
+def test_a_math_cell_is_kept_and_every_other_cell_escaped():
+    """The reference-step cells read sqrt(Me/K) and dt_Guo, raw text, when
+    every cell was escaped."""
+    from fiberdt.presentation.tables import TexMath
+
+    frame = pd.DataFrame({"reference": [TexMath(r"$\sqrt{M_e/K}$"), "dt_Guo"], "share": ["5%", "a&b"]})
+    body = to_latex(frame).splitlines()
+    assert r"$\sqrt{M_e/K}$ & 5\% \\" in body and r"dt\_Guo & a\&b \\" in body

@@ -966,7 +966,7 @@ def detector(table: pd.DataFrame, tolerance: float, default_steps: int, default_
     axes[0].set_xlabel("steps simulated after contact")
     axes[1].set_xlabel("kinetic energy tolerance")
     axes[0].set_ylabel("measured / longest runs' $-$ 1 (%)")
-    axes[0].set_title(f"KE tolerance {default_ke_tolerance:g}; band: bisection tolerance", fontsize=7)
+    axes[0].set_title(f"kinetic-energy tolerance {default_ke_tolerance:g}; band: bisection tolerance", fontsize=7)
     # the run length and KE tolerance are this pipeline's settings (config), not the slides'
     axes[1].set_title(f"{default_steps} steps; dotted: this pipeline's settings", fontsize=7)
     _legend_below(fig, axes, ncol=3)

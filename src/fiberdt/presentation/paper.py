@@ -25,7 +25,7 @@ from ..study.counts import INFINITE, is_infinite
 from ..study.method_costs import COST_FORMATS
 from ..study.plan import Study, liggghts_method
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
-from .tables import ALPHA_FORMATS, _tex_escape, alpha_cells, to_latex
+from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, to_latex
 
 SCHEME_MACRO = {"euler": "Euler", "vv_paper": "VVpaper", "vv": "VV"}
 GEOMETRY_MACRO = {"head_on": "HeadOn", "crosswise": "Crosswise", "oblique": "Oblique"}
@@ -89,10 +89,15 @@ def within_percent(ratios) -> str:
     if not deviations:
         return NOT_COMPUTED
     largest = max(deviations)
-    if largest == 0:
-        return "0"
-    scale = 10.0 ** (math.floor(math.log10(largest)) - 1)
-    return f"{math.ceil(round(largest / scale, 9)) * scale:.2g}"
+    return "0" if largest == 0 else f"{rounded_up(largest, 2):.2g}"
+
+
+def rounded_up(value: float, digits: int) -> float:
+    """A positive ``value`` rounded *up* to ``digits`` significant digits: the
+    number an "at most" or "within" may print (3.04e-16 is at most 3.1e-16,
+    not 3e-16)."""
+    scale = 10.0 ** (math.floor(math.log10(value)) - (digits - 1))
+    return math.ceil(round(value / scale, 9)) * scale
 
 
 def value_range(values, fmt: str, dash: str = "--") -> str:
@@ -693,8 +698,8 @@ RECONCILED_LABELS = {
     "alpha_liggghts_guo_oblique": "LIGGGHTS oblique with Guo's bond",
 }
 REFERENCE_LABELS = {"dt_guo": "$\\Delta t_{\\mathrm{Guo}}$", "sqrt_me_k": "$\\sqrt{M_e/K}$"}
-#: The reference steps as table cells (plain text: table cells are escaped).
-REFERENCE_CELLS = {"dt_guo": "dt_Guo", "sqrt_me_k": "sqrt(Me/K)"}
+#: The reference steps as table cells: the same symbols, which to_latex keeps unescaped.
+REFERENCE_CELLS = {key: TexMath(label) for key, label in REFERENCE_LABELS.items()}
 #: The LIGGGHTS bonds as table headers.
 BOND_HEADERS = {"composite": "composite bond", "fork": "fork's bond", "guo": "Guo's bond"}
 
@@ -1073,7 +1078,7 @@ def free_fiber_sentence(table: pd.DataFrame) -> str:
     if len(others):
         labels = _list([_model_label(m) for m in dict.fromkeys(others.model)], "{}")
         ratio = float(others.angular_momentum.abs().max()) / scale
-        kept_text = f"keeps zero angular momentum with {labels} (at most {tex_number(ratio, 2)} of the fork's largest); "
+        kept_text = f"keeps zero angular momentum with {labels} (at most {tex_number(rounded_up(ratio, 2), 2)} of the fork's largest); "
     return (
         f"Released at rest with every sphere turned by {first.shear_angle:g}\\,rad (every bond sheared), a free fiber of "
         f"{int(first.n_particles)} spheres {kept_text}with the fork's bond it ends turning at up to "
@@ -1201,6 +1206,7 @@ def numbers(data: PaperData) -> str:
         _macro("BetaFirstDamped", _fmt(float(min(b for b in betas if b > 0)) if any(betas > 0) else None, "{:.4g}")),
         _macro("Velocities", _list(study.liggghts.velocities)),
         _macro("HertzVelocity", f"{study.hertz_velocity:g}"),
+        _macro("FitConfidencePercent", f"{100 * study.fit_confidence:g}"),
         _macro("ParticleCounts", _list(study.eigen.particles, "{:d}")),
         _macro("ThreeDParticleCounts", _list(study.fiber3d.particles, "{:d}")),
         _macro("DampingMass", dm),

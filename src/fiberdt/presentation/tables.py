@@ -68,7 +68,14 @@ def to_markdown(frame: pd.DataFrame, formats: dict[str, str] | None = None) -> s
     return "\n".join([header, rule, *body]) + "\n"
 
 
+class TexMath(str):
+    r"""A cell that is LaTeX already (``$\sqrt{M_e/K}$``): :func:`to_latex`
+    prints it as it is, where it escapes every other cell."""
+
+
 def _tex_escape(text: str) -> str:
+    if isinstance(text, TexMath):
+        return str(text)
     return text.replace("\\", r"\textbackslash{}").replace("_", r"\_").replace("%", r"\%").replace("&", r"\&")
 
 
