@@ -75,7 +75,7 @@ test-fast: setup
 # request checked; minutes. SLURM_TEST_ARGS=--compare-arrays also runs the
 # SLURM profile without job arrays.
 test-slurm: setup
-	.ci/slurm-test $(SLURM_TEST_ARGS)
+	$(LIGGGHTS_LIBRARY) .ci/slurm-test $(SLURM_TEST_ARGS)
 
 lint: setup
 	$(BIN)/ruff check .

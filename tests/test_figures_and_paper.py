@@ -774,6 +774,12 @@ def test_fig1_every_legend_entry_can_be_found():
     for line in figures.legend_handles(fig):
         if line.get_label().startswith("LIGGGHTS"):
             np.testing.assert_allclose(np.asarray(line.get_xdata(), dtype=float), [0.0, 50.0, 100.0])
+    # the lines through the DOE's levels (3D fibers, the axial prediction) are
+    # the table's damped rows: no straight segment from the undamped step down
+    lines = [line for line in figures.legend_handles(fig) if line.get_label().startswith(("3D fiber", "axial chain"))]
+    assert len(lines) == 4  # Guo's and the composite bond at N = 10 (left), the axial chain and composite at N = 5 (right)
+    for line in lines:
+        np.testing.assert_allclose(np.asarray(line.get_xdata(), dtype=float), [50.0, 100.0])
     plt.close(fig)
 
 

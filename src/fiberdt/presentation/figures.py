@@ -553,6 +553,14 @@ def _euler_zero_note(ax, frame: pd.DataFrame) -> None:
         )
 
 
+def _damped(frame: pd.DataFrame) -> pd.DataFrame:
+    """The rows at beta > 0: a line through the DOE's levels drawn from beta = 0
+    would join the undamped step to the first damped one by a straight segment
+    (on the log axis a drop by more than ten times at the default levels), which no
+    data support; the fitted curves show that stretch."""
+    return frame[frame.beta > 0]
+
+
 @_rc
 def dt_vs_beta(
     eigen: Mapping[tuple[str, int], pd.DataFrame],
@@ -588,7 +596,7 @@ def dt_vs_beta(
     for (model, scheme, n), frame in sorted((fiber3d or {}).items()):
         if scheme != "vv" or n != n_chain:
             continue
-        data = frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta")
+        data = _damped(frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta"))
         # drawn over the chain's markers (the fork's bond, axial-bound, lies on
         # the chain's curve); no dots at the DOE levels: they lay under the
         # LIGGGHTS markers and the hidden-legend check flagged them
@@ -606,7 +614,7 @@ def dt_vs_beta(
         right = axes[1]
         data = liggghts[liggghts.youngs_modulus == _nearest(liggghts.youngs_modulus, youngs_modulus)]
         _liggghts_points(right, data, "beta")
-        prediction = data.sort_values("beta").drop_duplicates("beta")
+        prediction = _damped(data.sort_values("beta").drop_duplicates("beta"))
         right.plot(
             prediction.beta,
             prediction.dt_axial,
@@ -617,7 +625,7 @@ def dt_vs_beta(
         )
         for (model, scheme, n), frame in sorted((fiber3d or {}).items()):
             if model == "composite" and scheme == "vv" and n == liggghts_particles:
-                ref = frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta")
+                ref = _damped(frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta"))
                 right.plot(
                     ref.beta,
                     ref.dt_crit,
