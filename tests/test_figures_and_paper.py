@@ -488,6 +488,13 @@ def test_the_euler_chain_stays_visible_where_it_coincides_with_vv_exact():
         )
     fig = figures.alpha_vs_particles(pd.DataFrame(rows), None, "full")
     assert figures.legend_problems(fig) == {}
+    # the three geometries on one value: drawn at the table's N, their centres a marker apart
+    fig.canvas.draw()
+    points = [c.lines[0] for c in fig.axes[0].containers if c.get_label().startswith("LIGGGHTS")]  # errorbars' data lines
+    assert len(points) == 3 and all(np.asarray(p.get_xdata(), dtype=float).tolist() == [11.0] for p in points)
+    centres = np.array([p.get_transform().transform(np.column_stack([p.get_xdata(), p.get_ydata()]).astype(float))[0] for p in points])
+    apart = np.diff(np.sort(centres[:, 0])) * 72 / fig.dpi
+    assert (apart >= figures.ALPHA_MARKER - 1e-6).all(), apart
     plt.close(fig)
 
 

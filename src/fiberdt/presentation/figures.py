@@ -84,6 +84,9 @@ LIGGGHTS_MARKER = 3.0
 #: Edge width (points) of the LIGGGHTS series' open markers: at 3 pt a
 #: thicker ring leaves no hole, and open looks filled.
 OPEN_EDGE = 0.8
+#: Marker size (points) of the LIGGGHTS alphas against N, and their
+#: sideways step: one marker apart.
+ALPHA_MARKER = 4.5
 #: The widest the dodged series of one axes may spread (points): with many
 #: series (17 rules) a fixed step drew a beta = 0 marker near beta = 25.
 DODGE_SPAN = 16.0
@@ -481,14 +484,14 @@ def _references(ax, references: pd.DataFrame | pd.Series | None, x: str | None, 
             ax.plot(references[x] / 1e9, references[column], linewidth=0.9, **style)
 
 
-def _dodged(ax, k: int, count: int):
+def _dodged(ax, k: int, count: int, step: float = DODGE):
     """The data transform of series ``k`` of ``count`` that may coincide,
-    shifted sideways by its own multiple of :data:`DODGE` points (centred;
+    shifted sideways by its own multiple of ``step`` points (centred;
     a smaller step where ``count`` series would spread wider than
     :data:`DODGE_SPAN`): each point is drawn at its data value, beside the
     others' markers. The drawn data stay the table's (``get_xdata``); only
     the ink moves."""
-    step = min(DODGE, DODGE_SPAN / (count - 1)) if count > 1 else 0.0
+    step = min(step, DODGE_SPAN / (count - 1)) if count > 1 else 0.0
     return offset_copy(ax.transData, fig=ax.figure, x=step * (k - (count - 1) / 2), y=0.0, units="points")
 
 
@@ -732,19 +735,24 @@ def alpha_vs_particles(
     geometries = [g for g in GEOMETRY_STYLE if g in set(table[table.method == "liggghts"].system)]
     for k, geometry in enumerate(geometries):
         rows = table[(table.method == "liggghts") & (table.system == geometry)]
-        offset = 1.0 + 0.06 * (k - (len(geometries) - 1) / 2)  # side by side at the same N
         style = GEOMETRY_STYLE[geometry]
+        # side by side at the same N, a few points apart (a 6 % offset in N
+        # was less than a marker: crosswise lay under oblique), over the
+        # chain's rings at N = 10 and 11 (zorder)
         ax.errorbar(
-            rows.n_particles * offset,
+            rows.n_particles,
             rows.alpha,
             yerr=[rows.alpha - rows.ci_low, rows.ci_high - rows.alpha],
             marker=style["marker"],
             color=style["color"],
             linestyle="none",
-            markersize=4.5,
+            markersize=ALPHA_MARKER,
             capsize=2,
+            zorder=4.0,
+            transform=_dodged(ax, k, len(geometries), step=ALPHA_MARKER),
             label=f"LIGGGHTS {style['label']}",
         )
+        _within_limits(ax, rows.n_particles, rows.alpha)
     if published is not None and len(published):
         pub = published[(published.damping_mass == damping_mass) & (published.reference_step == reference_step)]
         for source, marker in (("stated", "x"), ("inferred", "+")):
