@@ -89,6 +89,7 @@ def test_the_figure_draws_the_tables_rows_and_hides_no_rule():
     """Every rule of every model panel is drawn from its rows of the
     curves table; rules that coincide (here all of them, at every beta)
     still each show."""
+    from fiberdt.presentation import figures
     from fiberdt.presentation.figures import hidden_legend_entries, time_step_rules
 
     betas = [0.0, 1.0, 50.0]
@@ -116,6 +117,14 @@ def test_the_figure_draws_the_tables_rows_and_hides_no_rule():
             expected = curves[(curves.model == model) & (curves.rule == rule)].sort_values("beta").worst_ratio.to_numpy()
             np.testing.assert_array_equal(drawn, expected)
         assert "exact step" in lines
+    # under each panel the same series, linear near the exact step (the rules that matter crowd there)
+    zooms = [ax for ax in fig.axes if not ax.get_title()]
+    assert len(zooms) == 2
+    for top, zoom in zip(panels, zooms, strict=True):
+        assert zoom.get_yscale() == "linear" and zoom.get_ylim() == (0.0, figures.RULES_ZOOM)
+        drawn = [np.asarray(line.get_ydata(), dtype=float) for line in top.get_lines()]
+        again = [np.asarray(line.get_ydata(), dtype=float) for line in zoom.get_lines()]
+        assert len(drawn) == len(again) and all(np.array_equal(a, b, equal_nan=True) for a, b in zip(drawn, again, strict=True))
 
 
 def test_rules_that_differ_keep_their_own_entries():

@@ -32,6 +32,7 @@ from ..study.atomic import atomic_path
 from ..study.counts import count_name
 from ..study.design import reference_level
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
+from .tables import tex_number
 
 #: Marker shapes of series that may coincide, in drawing order.
 SERIES_MARKERS = ("o", "s", "D", "^", "v", "P")
@@ -87,6 +88,8 @@ OPEN_EDGE = 0.8
 #: Marker size (points) of the LIGGGHTS alphas against N, and their
 #: sideways step: one marker apart.
 ALPHA_MARKER = 4.5
+#: The top of the time-step rules' linear panels: the rules near the exact step.
+RULES_ZOOM = 2.0
 #: The widest the dodged series of one axes may spread (points): with many
 #: series (17 rules) a fixed step drew a beta = 0 marker near beta = 25.
 DODGE_SPAN = 16.0
@@ -1038,10 +1041,8 @@ def fibers(frames: list[tuple[int, pd.DataFrame]], meta: Mapping) -> plt.Figure:
         fig, axes = plt.subplots(2, 1, figsize=(2 * COLUMN_WIDTH, 3.6), constrained_layout=True)
     colors = {1: STYLE["vv"]["color"], 2: STYLE["euler"]["color"]}
     rest = start[list(plane)].to_numpy()
-    for ax, positions, title in (
-        (axes[0], rest, "start, to scale"),
-        (axes[1], rest + magnify * displacement, f"at impact (step {frames[impact][0]}): displacement x {magnify:g}; outlines: start"),
-    ):
+    at_impact = f"at impact (step {frames[impact][0]}): displacement $\\times$ {magnify:g}; outlines: start"
+    for ax, positions, title in ((axes[0], rest, "start, to scale"), (axes[1], rest + magnify * displacement, at_impact)):
         if ax is axes[1]:
             for u, v in rest:
                 ax.add_patch(Circle((u * 1e3, v * 1e3), radius * 1e3, fill=False, edgecolor="0.6", linewidth=0.5, linestyle=":"))
@@ -1054,8 +1055,9 @@ def fibers(frames: list[tuple[int, pd.DataFrame]], meta: Mapping) -> plt.Figure:
         ax.set_ylabel(f"{plane[1]} (mm)")
         ax.set_title(title, fontsize=7)
     fig.suptitle(
-        f"{geometry.replace('_', '-')} collision, E = {meta['youngs_modulus'] / 1e9:.3g} GPa, beta = {meta['beta']:g}, "
-        f"v = {meta['velocity']:g} m/s, dt = {meta['dt']:.3g} s; largest displacement {largest * 1e6:.3g} $\\mu$m",
+        f"{geometry.replace('_', '-')} collision, $E$ = {meta['youngs_modulus'] / 1e9:.3g} GPa, $\\beta$ = {meta['beta']:g}, "
+        f"$v$ = {meta['velocity']:g} m/s, $\\Delta t$ = {tex_number(meta['dt'])} s; largest displacement "
+        f"{largest * 1e6:.3g} $\\mu$m",
         fontsize=7,
     )
     for mol, color in colors.items():
@@ -1173,36 +1175,50 @@ def _coinciding(rows: pd.DataFrame, names: list[str]) -> list[list[str]]:
 
 @_rc
 def time_step_rules(curves: pd.DataFrame) -> plt.Figure:
-    """Each time-step rule's step over the exact one against beta (log
-    scale), the worst over every E and N of the DOE
-    (:func:`fiberdt.study.rule_doe.worst_by_beta` of one damping
-    convention), one panel per bond model; above 1 the rule is unstable."""
+    """Each time-step rule's step over the exact one against beta, the worst
+    over every E and N of the DOE (:func:`fiberdt.study.rule_doe.worst_by_beta`
+    of one damping convention), one column per bond model: on a log scale
+    (top) and, where the rules that matter crowd, linear from 0 to
+    :data:`RULES_ZOOM` (bottom, shaded above 1, where the rule is unstable).
+    The width of the paper's text (it was three columns wide, its legend
+    printed at 4 pt)."""
     from ..physics.bonds import BOND_MODELS
     from ..physics.rules import RULES
 
     models = [m for m in BOND_MODELS if m in set(curves.model)] + sorted(set(curves.model) - set(BOND_MODELS))
-    fig, axes = _figure(4.6, ncols=max(len(models), 1), width=max(len(models), 1) * COLUMN_WIDTH, sharey=True)
-    for ax, model in zip(axes, models, strict=False):
+    ncols = max(len(models), 1)
+    with plt.rc_context(RC):
+        fig, grid = plt.subplots(
+            2, ncols, figsize=(2 * COLUMN_WIDTH, 6.4), constrained_layout=True, squeeze=False, sharex=True, sharey="row",
+            height_ratios=[3, 2],
+        )  # fmt: skip
+    for column, model in enumerate(models):
         rows = curves[curves.model == model]
         # Rules giving the same step at every beta would hide each other:
         # each such group is one series whose entry names them all.
         groups = _coinciding(rows, [r for r in RULES if r in set(rows.rule)])
-        for k, names in enumerate(groups):
-            series = rows[rows.rule == names[0]].sort_values("beta")
-            style = rule_style(names[0])
-            label = " = ".join(rule_style(name)["label"] for name in names)
-            style.pop("label")
-            if not series.worst_ratio.notna().any():
-                label += " (no step)"
-            # rules that agree at some beta only: each group a few points aside (_dodged)
-            transform = _dodged(ax, k, len(groups))
-            ax.plot(series.beta, series.worst_ratio, linewidth=0.6, color=style["color"], zorder=2.0, transform=transform)
-            ax.plot(series.beta, series.worst_ratio, linestyle="none", label=label, zorder=2.5, transform=transform, **style)
-            _within_limits(ax, series.beta, series.worst_ratio)
-        ax.axhline(1.0, color="k", linewidth=1.0, label="exact step")
-        ax.set_yscale("log")
-        ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
-        ax.set_title(MODEL_STYLE.get(model, {"label": model})["label"] + " (VV exact)", fontsize=7)
-    axes[0].set_ylabel("rule's step / exact step, worst over E and N (-)")
-    _legend_below(fig, axes, ncol=3)
+        for ax in grid[:, column]:
+            for k, names in enumerate(groups):
+                series = rows[rows.rule == names[0]].sort_values("beta")
+                style = rule_style(names[0])
+                label = " = ".join(rule_style(name)["label"] for name in names)
+                style.pop("label")
+                if not series.worst_ratio.notna().any():
+                    label += " (no step)"
+                label = label if ax is grid[0, column] else None  # one legend entry per group
+                # rules that agree at some beta only: each group a few points aside (_dodged)
+                transform = _dodged(ax, k, len(groups))
+                ax.plot(series.beta, series.worst_ratio, linewidth=0.6, color=style["color"], zorder=2.0, transform=transform)
+                ax.plot(series.beta, series.worst_ratio, linestyle="none", label=label, zorder=2.5, transform=transform, **style)
+                _within_limits(ax, series.beta, series.worst_ratio)
+            ax.axhline(1.0, color="k", linewidth=1.0, label="exact step" if ax is grid[0, column] else None)
+        top, bottom = grid[:, column]
+        top.set_yscale("log")
+        top.set_title(MODEL_STYLE.get(model, {"label": model})["label"] + " (VV exact)", fontsize=7)
+        bottom.set_ylim(0.0, RULES_ZOOM)
+        bottom.axhspan(1.0, RULES_ZOOM, color="#fbe3e3", zorder=0.5)
+        bottom.set_xlabel(r"bond damping coefficient $\beta$ (-)")
+    grid[0, 0].set_ylabel("rule's step / exact step, worst over E and N (-)")
+    grid[1, 0].set_ylabel(f"the same, 0 to {RULES_ZOOM:g}\n(shaded: unstable)")
+    _legend_below(fig, grid[0], ncol=2)
     return fig

@@ -25,7 +25,7 @@ from ..study.counts import INFINITE, is_infinite
 from ..study.method_costs import COST_FORMATS
 from ..study.plan import Study, liggghts_method
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
-from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, to_latex
+from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, tex_number, to_latex
 
 SCHEME_MACRO = {"euler": "Euler", "vv_paper": "VVpaper", "vv": "VV"}
 GEOMETRY_MACRO = {"head_on": "HeadOn", "crosswise": "Crosswise", "oblique": "Oblique"}
@@ -57,16 +57,6 @@ def _fmt(value, fmt: str) -> str:
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return NOT_COMPUTED
     return fmt.format(value)
-
-
-def tex_number(value: float, digits: int = 3) -> str:
-    r"""``value`` to ``digits`` significant digits, as LaTeX: plain where
-    ``%g`` prints it plainly, else ``$m \times 10^{e}$`` (not ``1.9e+03``)."""
-    text = f"{value:.{digits}g}"
-    if "e" not in text:
-        return text
-    mantissa, exponent = text.split("e")
-    return f"${mantissa}\\times 10^{{{int(exponent)}}}$"
 
 
 def undamped_by_velocity(undamped: pd.DataFrame) -> str:

@@ -23,6 +23,17 @@ ALPHA_FORMATS = {
 }
 
 
+def tex_number(value: float, digits: int = 3) -> str:
+    r"""``value`` to ``digits`` significant digits, as LaTeX (and matplotlib's
+    mathtext): plain where ``%g`` prints it plainly, else
+    ``$m \times 10^{e}$`` (not ``1.9e+03``)."""
+    text = f"{value:.{digits}g}"
+    if "e" not in text:
+        return text
+    mantissa, exponent = text.split("e")
+    return f"${mantissa}\\times 10^{{{int(exponent)}}}$"
+
+
 def alpha_cells(table: pd.DataFrame) -> pd.DataFrame:
     """An alpha table as printed: where the design cannot identify alpha
     (column ``identifiable``), "not identifiable" in place of alpha and no
