@@ -1128,6 +1128,13 @@ def test_the_fork_conclusion_follows_each_models_verdict():
     unsafe.loc[unsafe.model == "fork", "formula_over_exact"] *= 2
     unsafe["safe"] = unsafe.formula_over_exact <= 1
     assert "differ" not in fork_conclusion(unsafe, "effective")
+    # the other convention where it turns a verdict of the fork's bond: full-mass decks' steps unsafe
+    assert "-mass dashpots, for the fork's own bond" not in text
+    turned = pd.concat([fork, _verdict_rows("fork", "examples", "full", [1.1, 1.29])])
+    assert fork_conclusion(turned, "effective").endswith(
+        "With full-mass dashpots, for the fork's own bond the example decks' step is unsafe at every damped point "
+        "for $N$ = 5 and 11; at worst it is 1.29 times the exact step."
+    )
     other = fork_other_convention(fork, "effective")
     assert other == "With full-mass dashpots: \\texttt{getMinDt} at most 0.960 (the fork's bond) and 1.49 (Guo's) times the exact step."
     assert fork_convention(fork[fork.damping_mass == "full"]) == "full" and fork_convention(None) is None
@@ -1177,6 +1184,7 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
                 | {"spin_per_guo_step": spin if model == "fork" else 0.0, "spin_energy_ratio": beta / 2 if model == "fork" else 0.0}
             )
     text = free_fiber_sentence(pd.DataFrame(rows))
+    assert text.startswith("With effective-mass dashpots (the fork's convention; every number of this paragraph")
     assert "a free fiber of 11 spheres keeps zero angular momentum with Guo's bond and the LIGGGHTS (composite) bond" in text
     assert "(at most $5\\times 10^{-16}$ of the fork's largest)" in text and "up to 4 times that angle" in text and "$\\beta = 100$" in text
     assert "as the closed form $g^T C x_0$ says (to $1\\times 10^{-7}$, relative)" in text and "effective damping mass" in text

@@ -690,6 +690,10 @@ RECONCILED_LABELS = {
 REFERENCE_LABELS = {"dt_guo": "$\\Delta t_{\\mathrm{Guo}}$", "sqrt_me_k": "$\\sqrt{M_e/K}$"}
 #: The reference steps as table cells: the same symbols, which to_latex keeps unescaped.
 REFERENCE_CELLS = {key: TexMath(label) for key, label in REFERENCE_LABELS.items()}
+#: The alpha tables' headers in symbols (the captions say unc./cent.).
+ALPHA_HEADER = TexMath(r"$\alpha$")
+R2_UNCENTERED = TexMath(r"$R^2$ unc.")
+R2_CENTERED = TexMath(r"$R^2$ cent.")
 #: The LIGGGHTS bonds as table headers.
 BOND_HEADERS = {"composite": "composite bond", "fork": "fork's bond", "guo": "Guo's bond"}
 
@@ -1044,6 +1048,13 @@ def fork_conclusion(fork: pd.DataFrame | None, damping_mass: str) -> str:
             f"the dashpot's force without it. Bending binds at {shares['guo']:.0f}\\,\\% of these points for Guo's bond "
             f"and at {shares['fork']:.0f}\\,\\% for the fork's."
         )
+    # the other damping convention, where it turns a formula's verdict for the fork's bond (a
+    # referee read "the decks' step is safe" as holding for both; with full-mass dashpots it is not)
+    for other in sorted(set(damped.damping_mass) - {damping_mass}):
+        for formula, name in (("getmindt", "\\texttt{getMinDt}"), ("examples", "the example decks' step")):
+            mine, theirs = _verdict_rows(damped, formula, "fork", damping_mass), _verdict_rows(damped, formula, "fork", other)
+            if len(mine) and len(theirs) and bool(mine.safe.all()) != bool(theirs.safe.all()):
+                sentences.append(f"With {other}-mass dashpots, for the fork's own bond {name} is {_safety_clause(theirs)}.")
     return " ".join(sentences)
 
 
@@ -1070,7 +1081,9 @@ def free_fiber_sentence(table: pd.DataFrame) -> str:
         ratio = float(others.angular_momentum.abs().max()) / scale
         kept_text = f"keeps zero angular momentum with {labels} (at most {tex_number(rounded_up(ratio, 2), 2)} of the fork's largest); "
     return (
-        f"Released at rest with every sphere turned by {first.shear_angle:g}\\,rad (every bond sheared), a free fiber of "
+        f"With {convention}-mass dashpots (the fork's convention; every number of this paragraph, the other in "
+        f"\\texttt{{results/tables/free\\_fiber.csv}}), released at rest with every sphere turned by "
+        f"{first.shear_angle:g}\\,rad (every bond sheared), a free fiber of "
         f"{int(first.n_particles)} spheres {kept_text}with the fork's bond it ends turning at up to "
         f"{abs(worst.spin_per_guo_step):.3g} times that angle per $\\Delta t_{{\\mathrm{{Guo}}}}$ ($\\beta = {worst.beta:.4g}$, "
         f"{worst.damping_mass} damping mass), as the closed form $g^T C x_0$ says (to {tex_number(closed, 2)}, relative). "
@@ -1288,14 +1301,15 @@ def alpha_table(
                 "ci_low": "CI low",
                 "ci_high": "CI high",
                 # adjusted R^2, uncentered and centered (the captions say it)
-                "adj_r2": "R2 unc.",
-                "adj_r2_centered": "R2 cent.",
+                "adj_r2": R2_UNCENTERED,
+                "adj_r2_centered": R2_CENTERED,
                 "worst_unsafe_residual": "worst unsafe",
+                "alpha": ALPHA_HEADER,
             }
         )
     )
-    formats = {"alpha": ALPHA_FORMATS["alpha"], "CI low": ALPHA_FORMATS["ci_low"], "CI high": ALPHA_FORMATS["ci_high"]}
-    formats |= {"R2 unc.": "{:.5f}", "R2 cent.": "{:.4f}", "worst unsafe": ALPHA_FORMATS["worst_unsafe_residual"]}
+    formats = {ALPHA_HEADER: ALPHA_FORMATS["alpha"], "CI low": ALPHA_FORMATS["ci_low"], "CI high": ALPHA_FORMATS["ci_high"]}
+    formats |= {R2_UNCENTERED: "{:.5f}", R2_CENTERED: "{:.4f}", "worst unsafe": ALPHA_FORMATS["worst_unsafe_residual"]}
     return to_latex(frame.reset_index(drop=True), formats)
 
 
