@@ -931,13 +931,29 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     )
     history = '[{"dt":2e-06,"stable":true,"steps":8001,"reason":"stable"}]'
     blind = liggghts.iloc[:1].assign(wall_s=3.0, runs=18, verdict_history=history)
-    costs = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, liggghts, blind)
+    bonds = {"composite bond": liggghts, "fork's bond": liggghts.assign(wall_s=[2.0, 2.2])}
+    blinds = {"composite bond": blind, "fork's bond": blind.assign(wall_s=6.0)}
+    costs = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, bonds, blinds)
     assert costs.method.is_unique
+    # every bond its rows: the first bond's as the text quotes them, the others by name (the fork's were missing)
+    fork = costs[costs.method.str.startswith("LIGGGHTS, fork's bond, ")].set_index("method")
+    assert list(fork.index) == [
+        f"LIGGGHTS, fork's bond, {r}" for r in ("bracketed start", "bracketed start, blind-sample points", "blind start")
+    ]
+    assert fork.seconds_per_point.tolist() == pytest.approx([2.1, 2.0, 6.0])
     # the blind start's first guess as the runs took it (was typed: "(1e-6 s)")
     assert costs[costs.method == "LIGGGHTS, blind start"].detail.iloc[0].startswith("first guess 2e-06 s; ")
     # the blind sample's points are counted as the paper counts them (per convention), not as rows
     both = pd.concat([blind, blind.assign(damping_mass="effective")], ignore_index=True)
-    twice = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, liggghts, both)
+    twice = method_costs(
+        pd.DataFrame({"cpu_time": [30.0]}),
+        5400,
+        sample,
+        pd.DataFrame({"cpu_time": [170.0]}),
+        5400,
+        {"composite bond": liggghts},
+        {"composite bond": both},
+    )
     assert (twice.detail.str.contains("1 DOE points x 2 conventions")).sum() == 2
     assert set(costs[costs.method.str.startswith("LIGGGHTS")].clock) == {"wall"}
     assert set(costs[~costs.method.str.startswith("LIGGGHTS")].clock) == {"CPU"}
@@ -955,9 +971,8 @@ def test_costs_give_one_figure_per_method_with_its_clock():
         assert macros[macro] == printed and printed in tex
     assert macros["CostModal"] == "0.0025" and macros["CostLiggghts"] == "0.98"
     ranking = macros["CostRanking"]
-    assert ranking == cost_ranking(costs) and ranking.index("blind start") < ranking.index("dense solver") < ranking.index(
-        "bracketed start "
-    )
+    first = [ranking.index(f"LIGGGHTS, {name} ") for name in ("blind start", "bracketed start")]
+    assert ranking == cost_ranking(costs) and first[0] < ranking.index("dense solver") < first[1]
 
 
 def test_the_fork_verdict_says_where_it_is_unsafe():

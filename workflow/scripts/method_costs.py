@@ -5,14 +5,17 @@ from fiberdt.presentation.tables import to_latex, to_markdown
 from fiberdt.study.atomic import write_csv, write_text
 from fiberdt.study.grid import read_table
 from fiberdt.study.method_costs import COST_FORMATS, method_costs, read_benchmarks
+from fiberdt.study.plan import LIGGGHTS_BOND_LABELS
 from fiberdt.workflow.logs import log_to
 
 log = log_to(snakemake.log[0])
 inputs = snakemake.input
 eigen_points = sum(len(read_table(f)) for f in inputs.eigen)
 fiber3d_points = sum(len(read_table(f)) for f in inputs.fiber3d)
-liggghts = read_table(inputs.liggghts) if "liggghts" in inputs.keys() else None
-blind = read_table(inputs.blind) if "blind" in inputs.keys() else None
+# every bond's DOE and blind sample, in the plan's order (the first bond first), by the bond's label
+bonds = [key.removeprefix("liggghts_") for key in inputs.keys() if key.startswith("liggghts_")]
+liggghts = {LIGGGHTS_BOND_LABELS[b]: read_table(inputs[f"liggghts_{b}"]) for b in bonds}
+blind = {LIGGGHTS_BOND_LABELS[b]: read_table(inputs[f"blind_{b}"]) for b in bonds if f"blind_{b}" in inputs.keys()}
 sample = read_table(inputs.sample) if "sample" in inputs.keys() else None
 table = method_costs(
     read_benchmarks(inputs.eigen_benchmarks),

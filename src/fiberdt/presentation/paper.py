@@ -23,7 +23,7 @@ from ..physics.schemes import SCHEMES
 from ..study.alphas import NOT_IDENTIFIABLE, alpha_row, is_identified
 from ..study.counts import INFINITE, is_infinite
 from ..study.method_costs import COST_FORMATS
-from ..study.plan import Study, liggghts_method
+from ..study.plan import LIGGGHTS_BOND_LABELS, Study, liggghts_method
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
 from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, tex_number, to_latex
 
@@ -621,6 +621,7 @@ def _bond_macros(data: PaperData) -> list[str]:
     bonds = data.study.liggghts_bonds
     lines = [_macro("LiggghtsBonds", _list([BOND_LABEL[b] for b in bonds], "{}")) if bonds else _macro("LiggghtsBonds", NOT_COMPUTED)]
     lines += _flag("forkbond", "fork" in bonds)
+    lines.append(_macro("LiggghtsFirstBond", BOND_LABEL[bonds[0]] if bonds else NOT_COMPUTED))
     lines.append(_macro("BlindFirstGuess", tex_number(data.study.liggghts.bisection.blind_first_guess)))
     convention = _published_convention(data)
     n = data.study.liggghts.spheres
@@ -695,7 +696,7 @@ ALPHA_HEADER = TexMath(r"$\alpha$")
 R2_UNCENTERED = TexMath(r"$R^2$ unc.")
 R2_CENTERED = TexMath(r"$R^2$ cent.")
 #: The LIGGGHTS bonds as table headers.
-BOND_HEADERS = {"composite": "composite bond", "fork": "fork's bond", "guo": "Guo's bond"}
+BOND_HEADERS = LIGGGHTS_BOND_LABELS
 
 
 def _nearest_alpha(rows: pd.DataFrame):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
@@ -29,14 +30,18 @@ def method_costs(
     solver_sample: pd.DataFrame | None,
     fiber3d_benchmarks: pd.DataFrame,
     fiber3d_points: int,
-    liggghts: pd.DataFrame | None,
-    blind: pd.DataFrame | None,
+    liggghts: Mapping[str, pd.DataFrame],
+    blind: Mapping[str, pd.DataFrame],
 ) -> pd.DataFrame:
     """The cost of each method side by side, from the pipeline's own
     measurements: Snakemake's benchmark of every job (CPU seconds, start-up
     of each job included) and the in-process times of the solver sample and
     of every LIGGGHTS point. ``source`` says which, and ``extrapolated``
-    where a sample's cost per point is multiplied up to the whole DOE."""
+    where a sample's cost per point is multiplied up to the whole DOE.
+    ``liggghts`` and ``blind`` map each LIGGGHTS bond's name (as the table
+    prints it) to its DOE and blind sample: the first bond's rows are
+    ``LIGGGHTS, bracketed start`` and ``LIGGGHTS, blind start``, every other
+    bond's name its own (``LIGGGHTS, fork's bond, bracketed start``)."""
     rows = []
 
     def add(method, detail, points, per_point, total, runs, source):
@@ -78,40 +83,47 @@ def method_costs(
             np.nan,
             "benchmark",
         )
-    if liggghts is not None and len(liggghts):
+    for k, (bond, doe) in enumerate(liggghts.items()):
+        if len(doe):
+            _liggghts_rows(add, "LIGGGHTS" if k == 0 else f"LIGGGHTS, {bond}", bond, doe, blind.get(bond))
+    return pd.DataFrame(rows, columns=COST_COLUMNS)
+
+
+def _liggghts_rows(add, name: str, bond: str, liggghts: pd.DataFrame, blind: pd.DataFrame | None) -> None:
+    """The rows of one LIGGGHTS bond: its whole DOE from the bracketed
+    start, the blind sample's points from both starts."""
+    add(
+        f"{name}, bracketed start",
+        f"whole LIGGGHTS DOE ({bond}), in-process wall time per point",
+        len(liggghts),
+        float(liggghts.wall_s.mean()),
+        float(liggghts.wall_s.sum()),
+        float(liggghts.runs.mean()),
+        "measured",
+    )
+    if blind is not None and len(blind):
+        keys = ["youngs_modulus", "beta", "velocity", "geometry", "damping_mass"]
+        same = liggghts.merge(blind[keys], on=keys)
+        # the sample's DOE points, each bisected in every convention (the paper's "12 DOE points")
+        sample = f"{len(blind.drop_duplicates(keys[:-1]))} DOE points x {blind.damping_mass.nunique()} conventions"
         add(
-            "LIGGGHTS, bracketed start",
-            "whole LIGGGHTS DOE, in-process wall time per point",
-            len(liggghts),
-            float(liggghts.wall_s.mean()),
-            float(liggghts.wall_s.sum()),
-            float(liggghts.runs.mean()),
+            f"{name}, bracketed start, blind-sample points",
+            f"the blind sample's {sample}",
+            len(same),
+            float(same.wall_s.mean()),
+            float(same.wall_s.sum()),
+            float(same.runs.mean()),
             "measured",
         )
-        if blind is not None and len(blind):
-            keys = ["youngs_modulus", "beta", "velocity", "geometry", "damping_mass"]
-            same = liggghts.merge(blind[keys], on=keys)
-            # the sample's DOE points, each bisected in every convention (the paper's "12 DOE points")
-            sample = f"{len(blind.drop_duplicates(keys[:-1]))} DOE points x {blind.damping_mass.nunique()} conventions"
-            add(
-                "LIGGGHTS, bracketed start, blind-sample points",
-                f"the blind sample's {sample}",
-                len(same),
-                float(same.wall_s.mean()),
-                float(same.wall_s.sum()),
-                float(same.runs.mean()),
-                "measured",
-            )
-            per_point = float(blind.wall_s.mean())
-            # the first guess as the runs took it (the first trial of a bisection), not a typed number
-            first_guess = json.loads(blind.verdict_history.iloc[0])[0]["dt"]
-            add(
-                "LIGGGHTS, blind start",
-                f"first guess {first_guess:g} s; a sample of {sample}; whole-DOE total extrapolated",
-                len(liggghts),
-                per_point,
-                per_point * len(liggghts),
-                float(blind.runs.mean()),
-                "measured sample, extrapolated",
-            )
-    return pd.DataFrame(rows, columns=COST_COLUMNS)
+        per_point = float(blind.wall_s.mean())
+        # the first guess as the runs took it (the first trial of a bisection), not a typed number
+        first_guess = json.loads(blind.verdict_history.iloc[0])[0]["dt"]
+        add(
+            f"{name}, blind start",
+            f"first guess {first_guess:g} s; a sample of {sample}; whole-DOE total extrapolated",
+            len(liggghts),
+            per_point,
+            per_point * len(liggghts),
+            float(blind.runs.mean()),
+            "measured sample, extrapolated",
+        )

@@ -33,6 +33,8 @@ from .settings import BisectionSettings, FiberSetup
 
 #: The LIGGGHTS bond laws (:data:`fiberdt.liggghts.deck.BONDS`), each its own method.
 LIGGGHTS_BONDS = ("composite", "fork", "guo")
+#: How tables and text name each LIGGGHTS bond.
+LIGGGHTS_BOND_LABELS = {"composite": "composite bond", "fork": "fork's bond", "guo": "Guo's bond"}
 #: The bond models the fork's formulas are judged against: its own bond, and
 #: Guo's (what a consistent Guo bond would need).
 VERDICT_MODELS = ("fork", "guo")
@@ -911,9 +913,11 @@ class Study:
         lig = self.liggghts
         optional = {
             "sample": (paths.solver_sample(), self.eigen.enabled),
-            "liggghts": (paths.liggghts("doe", lig.primary_bond), lig.enabled),
-            "blind": (paths.liggghts("blind_sample", lig.primary_bond), lig.enabled and bool(lig.blind_sample)),
         }
+        # every bond's DOE and blind sample, the first bond first (its rows are the ones the text quotes)
+        for bond in self.liggghts_bonds if lig.enabled else ():
+            optional[f"liggghts_{bond}"] = (paths.liggghts("doe", bond), True)
+            optional[f"blind_{bond}"] = (paths.liggghts("blind_sample", bond), bool(lig.blind_sample))
         return {
             **{key: path for key, (path, present) in optional.items() if present},
             "eigen": self.eigen_files(),
