@@ -1390,3 +1390,10 @@ def test_fits_the_model_does_not_describe_are_named():
     text = poor_fits(pd.DataFrame(rows), "fiber3d", "full")
     assert "(the fork's bond under Euler at $N = 100$: 0.386)" in text and "500" not in text and "VV exact" not in text
     assert poor_fits(pd.DataFrame(rows), "fiber3d", "effective") == ""
+
+
+def test_the_bisection_history_title_is_in_symbols():
+    """It read "E = 5.5 GPa, beta = 100, v = 1 m/s (full)": ASCII beta and a raw key."""
+    row = pd.Series({"geometry": "head_on", "youngs_modulus": 5.5e9, "beta": 100.0, "velocity": 1.0, "damping_mass": "full"})
+    title = figures.history_title(row)
+    assert title == "head-on: $E$ = 5.5 GPa, $\\beta$ = 100, $v$ = 1 m/s (full damping mass)"

@@ -45,11 +45,7 @@ def binding_rows():
 
 def bisection_history():
     row = figures.history_point(read_table(inputs.doe), params.damping_mass, params.geometry)
-    title = (
-        f"{row.geometry.replace('_', '-')}: E = {row.youngs_modulus / 1e9:.3g} GPa, beta = {row.beta:.4g}, "
-        f"v = {row.velocity:g} m/s ({row.damping_mass})"
-    )
-    return figures.bisection_history(json.loads(row.verdict_history), title, row.dt_predicted)
+    return figures.bisection_history(json.loads(row.verdict_history), figures.history_title(row), row.dt_predicted)
 
 
 def rule_curves():

@@ -846,9 +846,10 @@ def velocity_effect(effect: pd.DataFrame) -> plt.Figure:
         pairs = ", ".join(f"{b:g} vs {a:g} m/s" for a, b in sorted(set(zip(data.velocity_ref, data.velocity, strict=True))))
         damped = data[data.beta > 0].percent_difference.abs()
         undamped = data[data.beta == 0].percent_difference.abs()
+        # the digits of the text's VelocityMaxDamped and VelocityMaxUndamped (10.5, not 11)
         text = f"$\\beta$ > 0: max |diff| {damped.max():.2g}%" if len(damped) else ""
         if len(undamped):
-            text += f"\n$\\beta$ = 0: max |diff| {undamped.max():.2g}%"
+            text += f"\n$\\beta$ = 0: max |diff| {undamped.max():.3g}%"
         ax.text(
             0.97,
             0.95,
@@ -881,6 +882,14 @@ def history_point(doe: pd.DataFrame, damping_mass: str, geometry: str | None = N
 
 
 @_rc
+def history_title(row) -> str:
+    """The title of one DOE point's bisection history, in the paper's symbols."""
+    return (
+        f"{row.geometry.replace('_', '-')}: $E$ = {row.youngs_modulus / 1e9:.3g} GPa, $\\beta$ = {row.beta:.4g}, "
+        f"$v$ = {row.velocity:g} m/s ({row.damping_mass} damping mass)"
+    )
+
+
 def bisection_history(history: list[dict], title: str, prediction: float | None = None) -> plt.Figure:
     """Step tried against run number, stable or not, for one DOE point."""
     fig, (ax,) = _figure(2.4)
@@ -985,7 +994,7 @@ def detector(table: pd.DataFrame, tolerance: float, default_steps: int, default_
     axes[0].set_xlabel("steps simulated after contact")
     axes[1].set_xlabel("kinetic energy tolerance")
     axes[0].set_ylabel("measured / longest runs' $-$ 1 (%)")
-    axes[0].set_title(f"kinetic-energy tolerance {default_ke_tolerance:g}; band: bisection tolerance", fontsize=7)
+    axes[0].set_title(f"kinetic-energy tolerance {tex_number(default_ke_tolerance)}; band: bisection tolerance", fontsize=7)
     # the run length and KE tolerance are this pipeline's settings (config), not the slides'
     axes[1].set_title(f"{default_steps} steps; dotted: this pipeline's settings", fontsize=7)
     _legend_below(fig, axes, ncol=3)
