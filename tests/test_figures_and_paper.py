@@ -1206,15 +1206,15 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
     assert "is 5 to 50 times the strain energy" in text and text.endswith("the dashpots do work on the fiber")
     decks = pd.DataFrame(
         [
-            {"example": "beam", "status": "judged", "script_over_exact": 0.91, "script_over_guo": 1.41},
+            {"example": "cantilever_beam", "status": "judged", "script_over_exact": 0.91, "script_over_guo": 1.41},
             {"example": "box", "status": "judged", "script_over_exact": 0.69, "script_over_guo": 0.75},
             {"example": "drum", "status": "nonlinear bond damping", "script_over_exact": math.nan, "script_over_guo": math.nan},
         ]
     )
     text = fork_examples_sentence(decks)
     assert text.startswith("Of the fork's 3 example decks, 2 build fibers the linear model judges (the other 1: nonlinear bond damping)")
-    assert "under the fork's bond every deck's step is stable (at most 0.910 times the exact step, beam)" in text
-    assert "under Guo's bond 1 of 2 decks' steps are unstable (at most 1.41 times the exact step, beam)" in text
+    assert "under the fork's bond every deck's step is stable (at most 0.910 times the exact step, cantilever beam)" in text
+    assert "under Guo's bond 1 of 2 decks' steps are unstable (at most 1.41 times the exact step, cantilever beam)" in text
 
 
 def test_the_decks_table_is_its_rows_under_both_bonds():

@@ -1094,6 +1094,12 @@ def free_fiber_sentence(table: pd.DataFrame) -> str:
     )
 
 
+def deck_name(example: str) -> str:
+    """A fork example deck as the text names it: ``cantilever_beam`` (its
+    folder) as "cantilever beam", ``3_point_bending`` as "3 point bending"."""
+    return _tex_escape(str(example).replace("_", " "))
+
+
 def fork_examples_sentence(table: pd.DataFrame) -> str:
     """The fork's example decks against the exact step: how many are judged,
     whether each is safe under the fork's bond and under Guo's, the largest
@@ -1111,7 +1117,7 @@ def fork_examples_sentence(table: pd.DataFrame) -> str:
         unsafe = int((judged[column] > 1).sum())
         verdict = "every deck's step is stable" if not unsafe else f"{unsafe} of {len(judged)} decks' steps are unstable"
         parts.append(
-            f"under {label} {verdict} (at most {ratio_text(float(worst[column]))} times the exact step, {_tex_escape(str(worst.example))})"
+            f"under {label} {verdict} (at most {ratio_text(float(worst[column]))} times the exact step, {deck_name(worst.example)})"
         )
     return parts[0] + "; " + "; ".join(parts[1:]) + "."
 
@@ -1121,7 +1127,7 @@ def fork_examples_table(table: pd.DataFrame) -> str:
     judged = table[table.status == "judged"]
     frame = pd.DataFrame(
         {
-            "deck": judged.example,
+            "deck": judged.example.map(deck_name),
             "N": judged.n_particles.astype(int),
             "ends": judged.ends.map({"clamped_one": "one clamped", "clamped_both": "both clamped"}).fillna(judged.ends),
             "beta": judged.beta,
