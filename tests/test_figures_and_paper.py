@@ -1076,7 +1076,7 @@ def test_the_wide_tables_are_split_or_wrapped_to_fit_at_8pt():
     inner = re.findall(r"\\begin\{tabular\}\{([a-z]+)\}", tex)
     # the measurements: a row per bond and convention, a column per geometry (12 columns had made it 626 pt wide)
     assert inner == ["lrrlllrrr", "llllrrr"]
-    assert tex.count("3D guo") == 1 and tex.count("crosswise") == 1
+    assert tex.count("3D Guo") == 1 and "3D guo" not in tex and tex.count("crosswise") == 1
     lines = [line for line in tex.splitlines() if line.startswith(("composite bond", "fork's bond"))]
     cells = [c.strip() for c in lines[0].removesuffix("\\\\").split("&")]
     assert cells == ["composite bond", "full", r"$\Delta t_{\mathrm{Guo}}$", "inferred", "2.500", "2.500", "2.500"]

@@ -1320,6 +1320,23 @@ def alpha_table(
     return to_latex(frame.reset_index(drop=True), formats)
 
 
+#: The 3D models as the reconciliation's short headers.
+PUBLISHED_MODEL_HEADERS = {"guo": "3D Guo", "composite": "3D comp.", "fork": "3D fork"}
+
+
+def published_column(column: str) -> str:
+    """A reconciliation column as a short header: ``alpha_fiber3d_guo`` as
+    "3D Guo", ``alpha_liggghts_fork_head_on`` as "L. fork head-on" (the
+    caption spells out L. and comp.), never a raw key."""
+    name = column.removeprefix("alpha_")
+    if name.startswith("fiber3d_"):
+        model = name.removeprefix("fiber3d_")
+        return PUBLISHED_MODEL_HEADERS.get(model, f"3D {model}")
+    if name.startswith("liggghts_"):
+        return "L. " + name.removeprefix("liggghts_").replace("_", " ").replace("head on", "head-on")
+    return name
+
+
 def published_table(reconciliation: pd.DataFrame) -> str:
     """``published.tex``: the reconciliation, one row per published value,
     damping convention and reference step."""
@@ -1329,6 +1346,7 @@ def published_table(reconciliation: pd.DataFrame) -> str:
     ].copy()
     frame["published_convention"] = np.where(frame.published_convention, reconciliation.convention_source, "")
     frame["reference_step"] = frame.reference_step.map(REFERENCE_CELLS)
+    frame["method"] = frame.method.map(lambda m: "LIGGGHTS" if m == "liggghts" else m)
     names = {
         "published_alpha": "published",
         "published_convention": "its conv.",
@@ -1336,7 +1354,7 @@ def published_table(reconciliation: pd.DataFrame) -> str:
         "n_particles": "N",
         "damping_mass": "damping mass",
     }
-    names |= {c: c.removeprefix("alpha_").replace("liggghts_", "L.").replace("fiber3d_", "3D ") for c in columns}
+    names |= {c: published_column(c) for c in columns}
     formats = {names[c]: "{:.3f}" for c in columns} | {"published": "{:g}"}
     frame = frame.rename(columns=names)
     # split (models; then the LIGGGHTS measurements, one row per bond and
@@ -1629,7 +1647,7 @@ def rules_table(summary: pd.DataFrame, damping_mass: str) -> str:
                 {
                     "rule": RULES[rule].label if k == 0 else "",
                     "damping": ("yes" if RULES[rule].knows_damping else "no") if k == 0 else "",
-                    "bond model": model,
+                    "bond model": LIGGGHTS_BOND_LABELS.get(model, model),
                     "worst": ratio_text(row.worst_ratio),
                     "best": ratio_text(row.best_ratio),
                     "safe %": 100 * row.safe_fraction,
