@@ -119,6 +119,7 @@ def test_latex_export_has_every_block():
         for j in (1, 2):
             assert f"_{{{i}{j}}}" in text
     assert r"\geq 0" in text
+    assert r"\det(\lambda I - M) = \lambda^2 + a_1\lambda + a_0" in text  # a_0 and a_1 defined where they are used
 
 
 @pytest.mark.parametrize("scheme", ["euler", "vv_paper", "vv"])

@@ -252,7 +252,8 @@ def to_latex(derivation: Derivation) -> str:
         "\\begin{equation}",
         f"M^{{\\mathrm{{{name}}}}} = {sp.latex(mode)}",
         "\\end{equation}",
-        "Stable (spectral radius at most 1) exactly where",
+        "With $\\det(\\lambda I - M) = \\lambda^2 + a_1\\lambda + a_0$ its characteristic polynomial, stable "
+        "(spectral radius at most 1) exactly where",
         "\\begin{align}",
     ]
     rows = []
