@@ -1202,7 +1202,8 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
     assert text.startswith("With effective-mass dashpots (the fork's convention; every number of this paragraph")
     assert "a free fiber of 11 spheres keeps zero angular momentum with Guo's bond and the LIGGGHTS (composite) bond" in text
     assert "(at most $5\\times 10^{-16}$ of the fork's largest)" in text and "up to 4 times that angle" in text and "$\\beta = 100$" in text
-    assert "as the closed form $g^T C x_0$ says (to $1\\times 10^{-7}$, relative)" in text and "effective damping mass" in text
+    assert "as the closed form $g^T C x_0$ says ($g$ a small rigid rotation of the fiber, $C$ its damping matrix, " in text
+    assert "$x_0$ the released state; to $1\\times 10^{-7}$, relative)" in text and "effective damping mass" in text
     assert "is 5 to 50 times the strain energy" in text and text.endswith("the dashpots do work on the fiber")
     decks = pd.DataFrame(
         [

@@ -1087,7 +1087,8 @@ def free_fiber_sentence(table: pd.DataFrame) -> str:
         f"{first.shear_angle:g}\\,rad (every bond sheared), a free fiber of "
         f"{int(first.n_particles)} spheres {kept_text}with the fork's bond it ends turning at up to "
         f"{abs(worst.spin_per_guo_step):.3g} times that angle per $\\Delta t_{{\\mathrm{{Guo}}}}$ ($\\beta = {worst.beta:.4g}$, "
-        f"{worst.damping_mass} damping mass), as the closed form $g^T C x_0$ says (to {tex_number(closed, 2)}, relative). "
+        f"{worst.damping_mass} damping mass), as the closed form $g^T C x_0$ says ($g$ a small rigid rotation of the fiber, $C$ its "
+        f"damping matrix, $x_0$ the released state; to {tex_number(closed, 2)}, relative). "
         f"The kinetic energy of that spin is {tex_number(energy.min())} to {tex_number(energy.max())} times "
         f"the strain energy the fiber was released with over the damped $\\beta$ levels"
         + (": the dashpots do work on the fiber" if fork.spin_energy_ratio.max() > 1 else "")
