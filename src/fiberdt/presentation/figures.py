@@ -822,7 +822,7 @@ def residuals(fits: Mapping[tuple[str, str, str, int], pd.DataFrame]) -> plt.Fig
         ax.axhline(0.0, color="0.3", linewidth=0.8)
         ax.set_yscale("symlog", linthresh=1.0)
         ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
-        ax.set_title(f"{fit} fit (symlog axis)")
+        ax.set_title(f"{fit} fit (axis linear within $\\pm$1 %, log beyond)")
     axes[0].set_ylabel("(observed $-$ fitted) / observed (%)\nbelow 0: fitted step unsafe")
     _legend_below(fig, axes, ncol=4)
     return fig
@@ -864,7 +864,7 @@ def velocity_effect(effect: pd.DataFrame) -> plt.Figure:
     ax.axhline(0.0, color="0.3", linewidth=0.8)
     ax.set_yscale("symlog", linthresh=1.0)
     ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
-    ax.set_ylabel(r"difference of $\Delta t_c$ (%, symlog)")
+    ax.set_ylabel(r"difference of $\Delta t_c$ (%; linear within $\pm$1, log beyond)")
     _legend_below(fig, ax, ncol=3)
     return fig
 
