@@ -49,6 +49,9 @@ $(VENV)/.installed: requirements.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --require-hashes -r requirements.lock
 	$(BIN)/python -m pip install -q --no-deps --no-build-isolation -e .
+	# matplotlib's font cache (in MPLCONFIGDIR, inside the checkout) built once here: the first
+	# make test-fast of a fresh clone built it in every worker (66.8 s against 54.0 s warm)
+	$(BIN)/python -c "import matplotlib.font_manager"
 	touch $@
 
 # The LIGGGHTS runs of bond_style fiber (liggghts.bond fork or guo) need the
