@@ -1397,4 +1397,4 @@ def test_the_bisection_history_title_is_in_symbols():
     """It read "E = 5.5 GPa, beta = 100, v = 1 m/s (full)": ASCII beta and a raw key."""
     row = pd.Series({"geometry": "head_on", "youngs_modulus": 5.5e9, "beta": 100.0, "velocity": 1.0, "damping_mass": "full"})
     title = figures.history_title(row)
-    assert title == "head-on: $E$ = 5.5 GPa, $\\beta$ = 100, $v$ = 1 m/s (full damping mass)"
+    assert title == "head-on: $E$ = 5.5 GPa, $\\beta$ = 100, $v$ = 1 m/s\n(full damping mass)"

@@ -886,10 +886,11 @@ def history_title(row) -> str:
     """The title of one DOE point's bisection history, in the paper's symbols."""
     return (
         f"{row.geometry.replace('_', '-')}: $E$ = {row.youngs_modulus / 1e9:.3g} GPa, $\\beta$ = {row.beta:.4g}, "
-        f"$v$ = {row.velocity:g} m/s ({row.damping_mass} damping mass)"
+        f"$v$ = {row.velocity:g} m/s\n({row.damping_mass} damping mass)"
     )
 
 
+@_rc
 def bisection_history(history: list[dict], title: str, prediction: float | None = None) -> plt.Figure:
     """Step tried against run number, stable or not, for one DOE point."""
     fig, (ax,) = _figure(2.4)
@@ -905,7 +906,8 @@ def bisection_history(history: list[dict], title: str, prediction: float | None 
     ax.set_xlabel("LIGGGHTS run")
     ax.set_ylabel(r"time step tried $\Delta t$ (s)")
     ax.set_title(title, fontsize=7)
-    ax.legend(loc="lower right", frameon=True)
+    # below the axes: inside, the box covered the last runs' points once the title took more width
+    _legend_below(fig, ax, ncol=2)
     return fig
 
 
