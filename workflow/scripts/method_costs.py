@@ -4,8 +4,8 @@ pipeline's benchmarks and in-process timings."""
 from fiberdt.presentation.tables import to_latex, to_markdown
 from fiberdt.study.atomic import write_csv, write_text
 from fiberdt.study.grid import read_table
+from fiberdt.study.labels import LIGGGHTS_BOND_LABELS
 from fiberdt.study.method_costs import COST_FORMATS, method_costs, read_benchmarks
-from fiberdt.study.plan import LIGGGHTS_BOND_LABELS
 from fiberdt.workflow.logs import log_to
 
 log = log_to(snakemake.log[0])

@@ -22,8 +22,9 @@ from ..physics.material import dashpot_mass_ratio
 from ..physics.schemes import SCHEMES
 from ..study.alphas import NOT_IDENTIFIABLE, alpha_row, is_identified
 from ..study.counts import INFINITE, is_infinite
+from ..study.labels import LIGGGHTS_BOND_LABELS
 from ..study.method_costs import COST_FORMATS
-from ..study.plan import LIGGGHTS_BOND_LABELS, Study, liggghts_method
+from ..study.plan import Study, liggghts_method
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
 from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, tex_number, to_latex
 

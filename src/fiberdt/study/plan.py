@@ -33,8 +33,6 @@ from .settings import BisectionSettings, FiberSetup
 
 #: The LIGGGHTS bond laws (:data:`fiberdt.liggghts.deck.BONDS`), each its own method.
 LIGGGHTS_BONDS = ("composite", "fork", "guo")
-#: How tables and text name each LIGGGHTS bond.
-LIGGGHTS_BOND_LABELS = {"composite": "composite bond", "fork": "fork's bond", "guo": "Guo's bond"}
 #: The bond models the fork's formulas are judged against: its own bond, and
 #: Guo's (what a consistent Guo bond would need).
 VERDICT_MODELS = ("fork", "guo")
