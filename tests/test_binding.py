@@ -60,6 +60,7 @@ def test_the_summary_counts_where_bending_binds(sweeps):
 def test_the_figure_draws_the_tables_rows(sweeps):
     table = binding_families(sweeps)
     fig = figures.binding_modes(table, ["guo", "fork"])
+    fig.canvas.draw()  # tick labels are texts once drawn
     position = {n: k for k, n in enumerate(sorted(set(table.n_particles)))}
     for ax, model in zip(fig.axes, ["guo", "fork"], strict=False):
         assert ax.get_title() == figures.MODEL_STYLE[model]["label"]
@@ -73,4 +74,8 @@ def test_the_figure_draws_the_tables_rows(sweeps):
         for collection in ax.collections:
             low, high = collection.get_clim()
             assert low <= table.crit_over_axial.min() and table.crit_over_axial.max() <= high
+    # the infinite fiber's row is labelled with the symbol, every finite one with its N (the first
+    # panel: the others share its y axis and hide their labels)
+    labels = [t.get_text() for t in fig.axes[0].get_yticklabels()]
+    assert labels == [r"$\infty$" if np.isinf(n) else str(int(n)) for n in sorted(position)]
     plt.close(fig)

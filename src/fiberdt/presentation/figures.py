@@ -944,7 +944,9 @@ def binding_modes(table: pd.DataFrame, models: Sequence[str] | None = None) -> p
                 linewidths=0.3,
             )
             ax.plot([], [], style["marker"], color="0.5", label=f"binding: {mode}")
-        ax.set_yticks(range(len(position)), [count_name(n) for n in sorted(position, key=position.get)])
+        # the infinite fiber as the symbol, not its file name "inf"
+        ticks = [r"$\infty$" if count_name(n) == count_name(np.inf) else count_name(n) for n in sorted(position, key=position.get)]
+        ax.set_yticks(range(len(position)), ticks)
         ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
         ax.set_title(f"{MODEL_STYLE[model]['label']}", fontsize=7)
     axes[0].set_ylabel("spheres in the fiber N")
