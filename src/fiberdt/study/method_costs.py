@@ -92,29 +92,18 @@ def method_costs(
 def _liggghts_rows(add, name: str, bond: str, liggghts: pd.DataFrame, blind: pd.DataFrame | None) -> None:
     """The rows of one LIGGGHTS bond: its whole DOE from the bracketed
     start, the blind sample's points from both starts."""
-    add(
-        f"{name}, bracketed start",
-        f"whole LIGGGHTS DOE ({bond}), in-process wall time per point",
-        len(liggghts),
-        float(liggghts.wall_s.mean()),
-        float(liggghts.wall_s.sum()),
-        float(liggghts.runs.mean()),
-        "measured",
-    )
+
+    def measured(method: str, detail: str, points: pd.DataFrame) -> None:
+        """A row of measured points: their count, mean and total wall time, mean runs."""
+        add(method, detail, len(points), float(points.wall_s.mean()), float(points.wall_s.sum()), float(points.runs.mean()), "measured")
+
+    measured(f"{name}, bracketed start", f"whole LIGGGHTS DOE ({bond}), in-process wall time per point", liggghts)
     if blind is not None and len(blind):
         keys = ["youngs_modulus", "beta", "velocity", "geometry", "damping_mass"]
         same = liggghts.merge(blind[keys], on=keys)
         # the sample's DOE points, each bisected in every convention (the paper's "12 DOE points")
         sample = f"{len(blind.drop_duplicates(keys[:-1]))} DOE points x {blind.damping_mass.nunique()} conventions"
-        add(
-            f"{name}, bracketed start, blind-sample points",
-            f"the blind sample's {sample}",
-            len(same),
-            float(same.wall_s.mean()),
-            float(same.wall_s.sum()),
-            float(same.runs.mean()),
-            "measured",
-        )
+        measured(f"{name}, bracketed start, blind-sample points", f"the blind sample's {sample}", same)
         per_point = float(blind.wall_s.mean())
         # the first guess as the runs took it (the first trial of a bisection), not a typed number
         first_guess = json.loads(blind.verdict_history.iloc[0])[0]["dt"]
