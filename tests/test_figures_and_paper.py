@@ -1200,6 +1200,8 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
             )
     text = free_fiber_sentence(pd.DataFrame(rows))
     assert text.startswith("With effective-mass dashpots (the fork's convention; every number of this paragraph")
+    full_only = free_fiber_sentence(pd.DataFrame(rows).assign(damping_mass="full"))
+    assert full_only.startswith("With full-mass dashpots (the study has no run in the fork's, effective mass;")
     assert "a free fiber of 11 spheres keeps zero angular momentum with Guo's bond and the LIGGGHTS (composite) bond" in text
     assert "(at most $5\\times 10^{-16}$ of the fork's largest)" in text and "up to 4 times that angle" in text and "$\\beta = 100$" in text
     assert "as the closed form $g^T C x_0$ says ($g$ a small rigid rotation of the fiber, $C$ its damping matrix, " in text

@@ -1077,13 +1077,15 @@ def free_fiber_sentence(table: pd.DataFrame) -> str:
     closed = float(((fork.angular_momentum - fork.predicted).abs() / fork.predicted.abs()).max())
     energy = fork.spin_energy_ratio
     others = table[table.model != "fork"]
+    # fork_convention falls back to the convention the study has: then it is not the fork's
+    whose = "the fork's convention" if convention == "effective" else "the study has no run in the fork's, effective mass"
     kept_text = ""
     if len(others):
         labels = _list([_model_label(m) for m in dict.fromkeys(others.model)], "{}")
         ratio = float(others.angular_momentum.abs().max()) / scale
         kept_text = f"keeps zero angular momentum with {labels} (at most {tex_number(rounded_up(ratio, 2), 2)} of the fork's largest); "
     return (
-        f"With {convention}-mass dashpots (the fork's convention; every number of this paragraph, the other in "
+        f"With {convention}-mass dashpots ({whose}; every number of this paragraph, the other in "
         f"\\texttt{{results/tables/free\\_fiber.csv}}), released at rest with every sphere turned by "
         f"{first.shear_angle:g}\\,rad (every bond sheared), a free fiber of "
         f"{int(first.n_particles)} spheres {kept_text}with the fork's bond it ends turning at up to "
