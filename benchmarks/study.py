@@ -4,7 +4,8 @@ Builds the default config in a scratch copy of this checkout and prints the
 wall time (target: under 6 minutes on two cores) with the load average
 before and after (the machine may be shared: CPU seconds bend less under
 other load than wall time), the number of jobs, the rules that cost most
-(Snakemake's ``benchmark:`` files: wall and CPU seconds), and the LIGGGHTS
+(Snakemake's ``benchmark:`` files: wall and CPU seconds), the CPU of
+Snakemake's own process (scheduling between jobs), and the LIGGGHTS
 DOE: runs, steps, CPU seconds (the shards' own, and what the worker
 reports per run), us per step, and the bare-simulator limit (the bare
 simulator's CPU per step, measured in the worker as in
@@ -58,6 +59,22 @@ liggghts:
   bisection: {blind_sample: 0}
   validation: {enabled: false}
   detector: {enabled: false}
+"""
+
+
+#: Runs Snakemake's command line in this process and, at exit, writes the
+#: CPU seconds of this process alone (its threads, not its jobs) to the file
+#: $FIBERDT_BENCH_OWN_CPU: what scheduling and bookkeeping cost.
+OWN_CPU_VARIABLE = "FIBERDT_BENCH_OWN_CPU"
+SNAKEMAKE_WITH_OWN_CPU = f"""\
+import atexit, os, resource, runpy, sys
+def own_cpu():
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    with open(os.environ["{OWN_CPU_VARIABLE}"], "w") as handle:
+        handle.write(str(usage.ru_utime + usage.ru_stime))
+atexit.register(own_cpu)
+sys.argv = ["snakemake", *sys.argv[1:]]
+runpy.run_module("snakemake", run_name="__main__")
 """
 
 
@@ -154,8 +171,10 @@ def main(argv=None) -> int:
         env = dict(os.environ)
         if not env.get(LIBRARY_VARIABLE) and (built := source_built_library()) is not None:
             env[LIBRARY_VARIABLE] = built
+        own_cpu = base / "snakemake-own-cpu"
+        env[OWN_CPU_VARIABLE] = str(own_cpu)
         result = subprocess.run(
-            [sys.executable, "-m", "snakemake", *targets, "-j2", *extra], cwd=workdir, capture_output=True, text=True, env=env
+            [sys.executable, "-c", SNAKEMAKE_WITH_OWN_CPU, *targets, "-j2", *extra], cwd=workdir, capture_output=True, text=True, env=env
         )
         wall = time.perf_counter() - started
         if result.returncode != 0:
@@ -166,6 +185,7 @@ def main(argv=None) -> int:
         print(f"{what} from scratch, snakemake -j2: {wall:.1f} s wall ({wall / 60:.2f} min; target for the default study: under 6 min)")
         print(f"  {before} before, {after} after (2 cores)")
         print(f"{int(costs.jobs.sum())} jobs; {costs.wall_s.sum():.1f} s of job wall time, {costs.cpu_s.sum():.1f} s of job CPU in all;")
+        print(f"Snakemake's own process (scheduling, bookkeeping; its jobs not counted): {float(own_cpu.read_text()):.1f} s CPU")
         print("the costliest rules:")
         print(costs.head(12).to_string(float_format=lambda v: f"{v:.1f}"))
         if any((workdir / "results" / "liggghts").glob("*/doe.csv")):

@@ -53,6 +53,7 @@ def test_study_benchmark_quick_mode():
     out = run_benchmark("study.py", "--quick")
     assert figure(r"from scratch, snakemake -j2: ([\d.]+) s wall", out) > 0
     assert "load average" in out
+    assert figure(r"Snakemake's own process .*?: ([\d.]+) s CPU", out) > 0
     points = figure(r"LIGGGHTS DOE, composite bond: (\d+) points", out)
     assert points == 4
     assert figure(r"(\d+) runs", out) >= 2 * points

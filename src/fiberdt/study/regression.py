@@ -21,8 +21,11 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 import pandas as pd
-import statsmodels.api as sm
 from scipy import stats
+
+# the OLS class alone: statsmodels.api imports every submodule (time series,
+# graphics, datasets), 1 s of each fit job's start on this machine
+from statsmodels.regression.linear_model import OLS
 
 from ..physics.reference_steps import model_ratio
 from .alphas import ALPHA_COLUMNS, FIT_NAMES, REFERENCE_STEPS
@@ -102,7 +105,7 @@ def fit_linearized(beta, ratio, confidence: float = 0.95) -> AlphaFit:
     beta, ratio, excluded = _usable(beta, ratio)
     _require_points(beta)
     y = 1.0 / ratio - 1.0
-    result = sm.OLS(y, beta[:, None], hasconst=False).fit()
+    result = OLS(y, beta[:, None], hasconst=False).fit()
     alpha, se = float(result.params[0]), float(result.bse[0])
     low, high = result.conf_int(alpha=1.0 - confidence)[0]
     centered, unsafe = _model_quality(beta, ratio, alpha)
@@ -117,7 +120,7 @@ def fit_nonlinear(beta, ratio, confidence: float = 0.95, *, max_iterations: int 
     for _ in range(max_iterations):
         predicted = model_ratio(alpha, beta)
         jacobian = -beta * predicted**2
-        step = sm.OLS(ratio - predicted, jacobian[:, None], hasconst=False).fit()
+        step = OLS(ratio - predicted, jacobian[:, None], hasconst=False).fit()
         delta = float(step.params[0])
         alpha += delta
         if abs(delta) <= 1e-13 * max(abs(alpha), 1e-300):
@@ -127,7 +130,7 @@ def fit_nonlinear(beta, ratio, confidence: float = 0.95, *, max_iterations: int 
     predicted = model_ratio(alpha, beta)
     residual = ratio - predicted
     jacobian = -beta * predicted**2
-    final = sm.OLS(residual, jacobian[:, None], hasconst=False).fit()
+    final = OLS(residual, jacobian[:, None], hasconst=False).fit()
     se = float(final.bse[0])
     low, high = _interval(alpha, se, beta.size - 1, confidence)
     centered, unsafe = _model_quality(beta, ratio, alpha)
