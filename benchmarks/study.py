@@ -13,7 +13,7 @@ simulator's CPU per step, measured in the worker as in
 
     .venv/bin/python benchmarks/study.py [--quick] [--keep DIR] [--configfile FILE] [--baseline RESULTS]
 
-``--baseline RESULTS`` compares the DOE's dt_crit with another build's
+``--baseline RESULTS`` compares each bond's DOE dt_crit with another build's
 (``RESULTS/liggghts/doe.csv``) point by point against the bisection tolerance.
 
 ``--quick`` builds a tiny LIGGGHTS-only study up to its DOE table: the same
@@ -119,27 +119,35 @@ KEYS = ["damping_mass", "geometry", "youngs_modulus", "beta", "velocity"]
 
 
 def against_baseline(workdir: Path, baseline: Path, tolerance: float) -> None:
-    """Print the DOE's dt_crit against another build's (``baseline``: its
-    results directory): how many points agree within the bisection
-    tolerance, and every one that does not; and the shards' CPU of both."""
-    doe = pd.read_csv(workdir / "results" / "liggghts" / "composite" / "doe.csv")
-    old_path = baseline / "liggghts" / "composite" / "doe.csv"
-    old = pd.read_csv(old_path if old_path.exists() else baseline / "liggghts" / "doe.csv")  # the layout before the bonds
-    both = doe.merge(old, on=KEYS, suffixes=("", "_baseline"), validate="one_to_one")
-    ratio = both.dt_crit / both.dt_crit_baseline - 1.0
-    within = ratio.abs() <= tolerance
-    print(f"against {baseline}: {len(both)} common points of {len(doe)}; ", end="")
-    print(f"dt_crit within the bisection tolerance ({tolerance:g}) at {int(within.sum())}")
-    print(f"  identical at {int((ratio == 0).sum())}; relative difference {ratio.min():+.3%} to {ratio.max():+.3%}")
-    for _, row in both[~within].iterrows():
-        print(
-            f"  {row.geometry} {row.damping_mass} E={row.youngs_modulus:.4g} beta={row.beta:.4g} v={row.velocity:g}: "
-            f"{row.dt_crit / row.dt_crit_baseline - 1:+.3%} ({row.runs} runs; baseline {row.runs_baseline})"
-        )
+    """Print each LIGGGHTS bond's DOE dt_crit against another build's
+    (``baseline``: its results directory): how many points agree within the
+    bisection tolerance, and every one that does not; and the shards' CPU
+    of both."""
+    for path in sorted((workdir / "results" / "liggghts").glob("*/doe.csv")):
+        bond = path.parent.name
+        old_path = baseline / "liggghts" / bond / "doe.csv"
+        if not old_path.exists() and bond == "composite":
+            old_path = baseline / "liggghts" / "doe.csv"  # the layout before the bonds
+        if not old_path.exists():
+            print(f"against {baseline}: no {bond} bond DOE there")
+            continue
+        doe, old = pd.read_csv(path), pd.read_csv(old_path)
+        both = doe.merge(old, on=KEYS, suffixes=("", "_baseline"), validate="one_to_one")
+        ratio = both.dt_crit / both.dt_crit_baseline - 1.0
+        within = ratio.abs() <= tolerance
+        print(f"against {baseline}, {bond} bond: {len(both)} common points of {len(doe)}; ", end="")
+        print(f"dt_crit within the bisection tolerance ({tolerance:g}) at {int(within.sum())}")
+        print(f"  identical at {int((ratio == 0).sum())}; relative difference {ratio.min():+.3%} to {ratio.max():+.3%}")
+        for _, row in both[~within].iterrows():
+            print(
+                f"  {row.geometry} {row.damping_mass} E={row.youngs_modulus:.4g} beta={row.beta:.4g} v={row.velocity:g}: "
+                f"{row.dt_crit / row.dt_crit_baseline - 1:+.3%} ({row.runs} runs; baseline {row.runs_baseline})"
+            )
+        print(f"  baseline: {int(old.runs.sum())} runs, {int(old.steps.sum())} steps, worker CPU {old.cpu_s.sum():.1f} s")
     shards = sorted((baseline / "benchmarks" / "liggghts_shard").rglob("*.tsv"))
     if shards:
         cpu = sum(pd.read_csv(path, sep="\t")["cpu_time"].iloc[0] for path in shards)
-        print(f"  baseline: {int(old.runs.sum())} runs, {int(old.steps.sum())} steps, shards {cpu:.1f} s CPU (Snakemake)")
+        print(f"  baseline shards of every bond: {cpu:.1f} s CPU (Snakemake)")
 
 
 def bare_limit(quick: bool) -> float | None:

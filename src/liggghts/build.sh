@@ -54,7 +54,7 @@ sha256() { sha256sum "$1" | cut -d' ' -f1; }
 # kept tree's key: what its objects depend on besides the styles (tarball,
 # patches, compiler and CMake options), so that an edit of this script that
 # does not change them relinks in seconds instead of recompiling everything.
-style_files() { (cd "$HERE" && find styles -maxdepth 1 -type f \( -name '*.h' -o -name '*.cpp' \) | LC_ALL=C sort); }
+style_files() { (cd "$HERE" && find styles -maxdepth 1 -type f \( -name '*.h' -o -name '*.cpp' -o -name '*.whitelist' \) | LC_ALL=C sort); }
 tree_key_lines() {
     echo "orig $ORIG_SHA256"
     echo "options $CXX_FLAGS | $C_FLAGS | $CMAKE_OPTIONS"
