@@ -14,7 +14,7 @@ simulator's CPU per step, measured in the worker as in
     .venv/bin/python benchmarks/study.py [--quick] [--keep DIR] [--configfile FILE] [--baseline RESULTS]
 
 ``--baseline RESULTS`` compares each bond's DOE dt_crit with another build's
-(``RESULTS/liggghts/doe.csv``) point by point against the bisection tolerance.
+(``RESULTS/liggghts/<bond>/doe.csv``) point by point against the bisection tolerance.
 
 ``--quick`` builds a tiny LIGGGHTS-only study up to its DOE table: the same
 code paths in seconds (``tests/test_benchmarks.py`` runs it).
