@@ -922,6 +922,7 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     wall time "CPU", and typed "the bisection by far the slowest". One row
     per method, its clock named, the text printed from that row."""
     from fiberdt.presentation.paper import cost_ranking, costs_table
+    from fiberdt.presentation.tables import tex_number
     from fiberdt.study.method_costs import method_costs
 
     sample = pd.DataFrame({"n_particles": [100, 100], "cpu_modal_s": [0.002, 0.003], "cpu_dense_s": [1.0, 1.02]})
@@ -962,6 +963,11 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     macros = macros_of(numbers(data))
     tex = costs_table(costs)
     assert "CPU per point" not in tex
+    # seconds with LaTeX exponents (the table printed 5.29e+03)
+    assert not re.search(r"\de[+-]\d", tex), tex
+    for total in costs.seconds_total:
+        assert tex_number(total, 3) in tex
+    assert any("\\times 10^{3}" in tex_number(total, 3) for total in costs.seconds_total)
     for macro, method in (
         ("CostModal", "eigen, modal solver"),
         ("CostDense", "eigen, dense solver"),
