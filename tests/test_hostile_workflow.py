@@ -102,6 +102,11 @@ def test_a_fit_below_the_identifiable_level_is_marked_and_printed_as_such():
     assert wide.identifiable.all() and (wide.alpha > 0).all() and (wide.signal_to_noise > 100).all()
 
     both = pd.concat([tiny.assign(n_particles=5), wide.assign(n_particles=500)], ignore_index=True)
+    # no goodness of fit either for a fit whose alpha means nothing (the tables printed its R^2)
+    cells = alpha_cells(both)
+    fit_columns = ["se", "ci_low", "ci_high", "adj_r2", "adj_r2_centered", "worst_unsafe_residual"]
+    assert cells.loc[~both.identifiable, fit_columns].isna().all().all()
+    assert cells.loc[both.identifiable, fit_columns].notna().all().all()
     wrong = [f"{a:.4f}" for a in tiny.alpha]
     worst = [f"{r:+.2%}".replace("%", "\\%") for r in tiny.worst_unsafe_residual]
     for text in (

@@ -37,14 +37,15 @@ def tex_number(value: float, digits: int = 3) -> str:
 def alpha_cells(table: pd.DataFrame) -> pd.DataFrame:
     """An alpha table as printed: where the design cannot identify alpha
     (column ``identifiable``), "not identifiable" in place of alpha and no
-    error bars nor worst residual of the fitted step (the CSV keeps the
-    numbers and the flag)."""
+    error bars, R^2 nor worst residual of the fitted step: a fit whose alpha
+    means nothing has no goodness to report (the CSV keeps the numbers and
+    the flag)."""
     if "identifiable" not in table:
         return table
     shown = table.astype({"alpha": object})
     unidentified = ~table.identifiable.astype(bool)
     shown.loc[unidentified, "alpha"] = NOT_IDENTIFIABLE
-    blank = [c for c in ("se", "ci_low", "ci_high", "worst_unsafe_residual") if c in shown]
+    blank = [c for c in ("se", "ci_low", "ci_high", "adj_r2", "adj_r2_centered", "worst_unsafe_residual") if c in shown]
     shown.loc[unidentified, blank] = np.nan
     return shown
 
