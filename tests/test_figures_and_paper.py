@@ -523,7 +523,8 @@ def validation_rows(low, high):
     """Chain-validation rows whose final brackets end at ``low`` and ``high`` (relative to the prediction)."""
     predicted = np.array([2.6e-6, 1.1e-6, 3.2e-7])
     return pd.DataFrame(
-        {"perturbation": "axial", "beta": [0.0, 0.5, 2.0], "damping_mass": "full", "dt_predicted": predicted}
+        {"n_particles": 11, "youngs_modulus": 1e9, "perturbation": "axial", "beta": [0.0, 0.5, 2.0], "damping_mass": "full"}
+        | {"dt_predicted": predicted}
         | {"dt_measured": predicted * (1 + np.asarray(low)), "dt_unstable": predicted * (1 + np.asarray(high))}
         | {"rel_error": np.asarray(low)}
     )
@@ -545,6 +546,10 @@ def test_chain_validation_reports_the_bracket_not_its_grid():
     tex = validation_table(rows)
     assert tex.count("-0.062") == 3 and tex.count("+0.12") == 3
     assert "\\_" not in tex  # no raw column keys (damping\_mass) in the paper's table
+    # which chain (N, E), and steps in LaTeX (it printed 2.60854e-06 and no N or E)
+    assert "& N & E (Pa) &" in tex and tex.count("& 11 & $1\\times 10^{9}$ &") == 3
+    assert "$2.6\\times 10^{-6}$" in tex and not re.search(r"\de[+-]\d", tex)
+    assert "\\begin{tabular}{lrrrlrrr}" in tex
 
 
 def test_the_safety_band_is_visible_around_one():

@@ -1406,15 +1406,21 @@ def stacked_tabulars(parts: list[str]) -> str:
 def validation_table(validation: pd.DataFrame) -> str:
     """``validation.tex``: the LIGGGHTS chain per family against the 3D
     prediction: the ends of the final bisection bracket relative to it."""
-    frame = validation[["perturbation", "beta", "damping_mass", "dt_predicted"]].copy()
+    # each row's fiber (N spheres, E) as well: the table did not say which chain it measured
+    fiber = [c for c in ("n_particles", "youngs_modulus") if c in validation]
+    frame = validation[["perturbation", *fiber, "beta", "damping_mass", "dt_predicted"]].copy()
     brackets = validation_brackets(validation)
     frame["stable end (%)"] = 100 * brackets.low
     frame["unstable end (%)"] = 100 * brackets.high
-    frame = frame.rename(columns={"damping_mass": "damping mass", "dt_predicted": "predicted (s)"})
-    return to_latex(
-        frame,
-        {"beta": "{:g}", "predicted (s)": "{:.5e}", "stable end (%)": "{:+.3f}", "unstable end (%)": "{:+.3f}"},
-    )
+    # steps and moduli with LaTeX exponents (it printed 2.60854e-06)
+    frame["dt_predicted"] = [TexMath(tex_number(v, 6)) for v in validation.dt_predicted]
+    if "youngs_modulus" in frame:
+        frame["youngs_modulus"] = [TexMath(tex_number(v, 3)) for v in validation.youngs_modulus]
+    names = {"damping_mass": "damping mass", "dt_predicted": "predicted (s)", "n_particles": "N", "youngs_modulus": "E (Pa)"}
+    tex = to_latex(frame.rename(columns=names), {"beta": "{:g}", "stable end (%)": "{:+.3f}", "unstable end (%)": "{:+.3f}"})
+    # numeric columns stay right-aligned (to_latex aligns by the dtype of the printed cells)
+    align = "".join("r" if pd.api.types.is_numeric_dtype(validation[c]) else "l" for c in frame.columns[:-2]) + "rr"
+    return re.sub(r"\\begin\{tabular\}\{[^}]*\}", lambda _: f"\\begin{{tabular}}{{{align}}}", tex, count=1)
 
 
 def fork_table(fork: pd.DataFrame) -> str:
