@@ -1417,10 +1417,9 @@ def validation_table(validation: pd.DataFrame) -> str:
     if "youngs_modulus" in frame:
         frame["youngs_modulus"] = [TexMath(tex_number(v, 3)) for v in validation.youngs_modulus]
     names = {"damping_mass": "damping mass", "dt_predicted": "predicted (s)", "n_particles": "N", "youngs_modulus": "E (Pa)"}
-    tex = to_latex(frame.rename(columns=names), {"beta": "{:g}", "stable end (%)": "{:+.3f}", "unstable end (%)": "{:+.3f}"})
-    # numeric columns stay right-aligned (to_latex aligns by the dtype of the printed cells)
+    # numeric columns stay right-aligned, typeset or not
     align = "".join("r" if pd.api.types.is_numeric_dtype(validation[c]) else "l" for c in frame.columns[:-2]) + "rr"
-    return re.sub(r"\\begin\{tabular\}\{[^}]*\}", lambda _: f"\\begin{{tabular}}{{{align}}}", tex, count=1)
+    return to_latex(frame.rename(columns=names), {"beta": "{:g}", "stable end (%)": "{:+.3f}", "unstable end (%)": "{:+.3f}"}, align)
 
 
 def fork_table(fork: pd.DataFrame) -> str:
@@ -1465,11 +1464,10 @@ def costs_table(costs: pd.DataFrame) -> str:
     # and the numbers in the prose of the detail column ("first guess 2e-06 s")
     shown["detail"] = [TexMath(_ASCII_EXPONENT.sub(_tex_exponent, _tex_escape(text))) for text in costs.detail]
     formats = {names[column]: fmt for column, fmt in COST_FORMATS.items() if column not in ("seconds_per_point", "seconds_total")}
-    tex = to_latex(shown.rename(columns=names), formats)
     # the text columns wrap, so that the table fits the text width at 8 pt
     wrapped = {"method": "p{2.3cm}", "detail": "p{3.6cm}", "source": "p{1.9cm}"}
     align = "".join(wrapped.get(c, "r" if pd.api.types.is_numeric_dtype(costs[c]) else "l") for c in costs.columns)
-    return re.sub(r"\\begin\{tabular\}\{[^}]*\}", lambda _: f"\\begin{{tabular}}{{{align}}}", tex, count=1)
+    return to_latex(shown.rename(columns=names), formats, align)
 
 
 # ------------------------------------------------------------ time-step rules
