@@ -966,6 +966,8 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     config = validate_config({"eigen": {"particles": [10], "schemes": ["vv"]}, "fiber3d": {"enabled": False}})
     data = PaperData(study=Study(config), alpha=alpha_table([]), published=pd.DataFrame(columns=ALPHA_COLUMNS), costs=costs)
     macros = macros_of(numbers(data))
+    # the energy criterion's tolerance in LaTeX too (the text printed "more than 1e-06 (relative)")
+    assert macros["LiggghtsKeTolerance"] == "$1\\times 10^{-6}$"
     tex = costs_table(costs)
     assert "CPU per point" not in tex
     # seconds with LaTeX exponents (the table printed 5.29e+03)

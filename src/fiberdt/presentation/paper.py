@@ -526,7 +526,7 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
         _macro("LiggghtsSpheres", n),
         _macro("LiggghtsGeometries", _list([g.replace("_", "-") for g in lig.geometries], "{}")),
         _macro("LiggghtsSteps", bisection.steps),
-        _macro("LiggghtsKeTolerance", f"{bisection.ke_tolerance:g}"),
+        _macro("LiggghtsKeTolerance", tex_number(bisection.ke_tolerance)),
         _macro("LiggghtsEnergyCriterion", ENERGY_CRITERION_TEXT[bisection.energy]),
         _macro("LiggghtsTolerance", f"{bisection.tolerance:g}"),
         _macro("LiggghtsTolerancePercent", f"{100 * bisection.tolerance:g}"),
