@@ -8,6 +8,7 @@ import json
 import math
 import re
 from dataclasses import replace
+from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -552,6 +553,19 @@ def test_chain_validation_reports_the_bracket_not_its_grid():
     assert "\\begin{tabular}{lrrrlrrr}" in tex
 
 
+def test_the_validation_caption_names_the_bond_it_measured():
+    """Table 4's caption said "the composite 3D prediction" whatever bond
+    the chain ran: the bond is a macro from the table's own rows."""
+    config = validate_config({"eigen": {"particles": [10], "schemes": ["vv"]}, "fiber3d": {"enabled": False}})
+    for bond, label in (("composite", "the composite bond"), ("fork", "the fork's bond")):
+        rows = validation_rows([-6.217e-4] * 3, [1.245e-3] * 3).assign(bond=bond)
+        data = PaperData(study=Study(config), alpha=alpha_table([]), published=pd.DataFrame(columns=ALPHA_COLUMNS), validation=rows)
+        assert macros_of(numbers(data))["ValidationBond"] == label
+    template = (Path(__file__).resolve().parents[1] / "paper" / "paper.tex").read_text()
+    caption = template[template.index("\\caption{LIGGGHTS chain") : template.index("\\label{tab:validation}")]
+    assert "\\ValidationBond" in caption and "composite" not in caption and "\\LiggghtsSteps" in caption
+
+
 def test_the_safety_band_is_visible_around_one():
     """The agreement band gets its own axis around 1: it spans at least a
     tenth of that panel, whatever the largest ratio."""
@@ -919,6 +933,24 @@ def test_the_unsafe_excess_is_the_worst_over_every_n():
     macros = macros_of(numbers(data))
     assert macros["UnsafeNonlinVV"] == "1.22" and macros["UnsafeWhereNonlinVV"] == "at $N$ = 10 and 11"
     assert macros["UnsafeLinVV"] == "1.22"
+
+
+def test_the_conclusions_give_the_unsafe_excess_of_every_convention():
+    """The conclusions' "up to 0.06 % ... 1.22 %" held for full mass against
+    dt_Guo only (effective mass: 1.71 %; against sqrt(Me/K): 2.44 %) and did
+    not say so: they name the convention and give the worst over all."""
+    rows = []
+    for dm, ref, worst in (("full", "dt_guo", -0.0122), ("effective", "dt_guo", -0.0171), ("effective", "sqrt_me_k", -0.0244)):
+        table = alpha_table([("eigen", "vv", n, 3.9) for n in (10, 500)], reference_step=ref, damping_mass=dm)
+        rows.append(table.assign(worst_unsafe_residual=worst))
+    table = pd.concat(rows, ignore_index=True)
+    config = validate_config({"eigen": {"particles": [10, 500], "schemes": ["vv"]}, "fiber3d": {"enabled": False}})
+    macros = macros_of(numbers(PaperData(study=Study(config), alpha=table, published=pd.DataFrame(columns=ALPHA_COLUMNS))))
+    assert macros["UnsafeNonlinVV"] == "1.22"
+    assert macros["UnsafeAnyNonlinVV"] == "2.44" and macros["UnsafeAnyWhereNonlinVV"] == "effective mass against $\\sqrt{M_e/K}$"
+    template = (Path(__file__).resolve().parents[1] / "paper" / "paper.tex").read_text()
+    conclusions = template[template.index("\\section{Conclusions}") :]
+    assert "\\UnsafeAnyNonlinVV" in conclusions and "with damping mass \\DampingMass{} against" in conclusions
 
 
 def test_costs_give_one_figure_per_method_with_its_clock():

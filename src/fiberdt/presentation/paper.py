@@ -267,16 +267,19 @@ def youngs_exponents_phrase(data: PaperData, dm: str) -> str:
     return exponent_phrase(exponents) if exponents.exponent.notna().any() else NOT_COMPUTED
 
 
-def worst_unsafe(alpha: pd.DataFrame, scheme: str, fit: str, dm: str, method: str = "eigen") -> tuple[float | None, str]:
+def worst_unsafe(
+    alpha: pd.DataFrame, scheme: str, fit: str, dm: str, method: str = "eigen", reference_step: str = "dt_guo"
+) -> tuple[float | None, str]:
     """By how much (%) the fitted step of ``scheme`` and ``fit`` exceeds the
     exact one at worst over every N of the alpha table (damping mass ``dm``,
-    against dt_Guo; 0 where it never does), and at which N: ``at N = 10 and
-    11`` (every N whose worst prints as the largest), or NOT_COMPUTED."""
+    against ``reference_step``; 0 where it never does), and at which N: ``at
+    N = 10 and 11`` (every N whose worst prints as the largest), or
+    NOT_COMPUTED."""
     if alpha is None or alpha.empty:
         return None, NOT_COMPUTED
     rows = alpha[(alpha.method == method) & (alpha.scheme == scheme) & (alpha.fit == fit) & (alpha.damping_mass == dm)]
     if "reference_step" in rows:
-        rows = rows[rows.reference_step == "dt_guo"]
+        rows = rows[rows.reference_step == reference_step]
     rows = rows[[is_identified(r) for _, r in rows.iterrows()]] if len(rows) else rows
     if not len(rows):
         return None, NOT_COMPUTED
@@ -285,6 +288,22 @@ def worst_unsafe(alpha: pd.DataFrame, scheme: str, fit: str, dm: str, method: st
     worst = printed[unsafe.idxmax()]
     at = sorted(rows.n_particles[printed == worst])
     return float(unsafe.max()), "at $N$ = " + _list(at, "{:g}")
+
+
+def worst_unsafe_any_convention(alpha: pd.DataFrame, scheme: str, fit: str, method: str = "eigen") -> tuple[float | None, str]:
+    """:func:`worst_unsafe` over every damping mass and reference step of
+    the alpha table, and the convention it comes from ("effective mass
+    against sqrt(Me/K)"): the conclusions quoted the full-mass, dt_Guo
+    figure as if it held for both conventions."""
+    if alpha is None or alpha.empty or "reference_step" not in alpha:
+        return None, NOT_COMPUTED
+    worst = None
+    for dm in sorted(set(alpha.damping_mass)):
+        for reference in sorted(set(alpha.reference_step)):
+            unsafe, _ = worst_unsafe(alpha, scheme, fit, dm, method, reference)
+            if unsafe is not None and (worst is None or unsafe > worst[0]):
+                worst = (unsafe, f"{dm} mass against {REFERENCE_LABELS[reference]}")
+    return worst if worst is not None else (None, NOT_COMPUTED)
 
 
 def _alpha_macros(data: PaperData, dm: str) -> list[str]:
@@ -302,6 +321,9 @@ def _alpha_macros(data: PaperData, dm: str) -> list[str]:
             unsafe, where = worst_unsafe(data.alpha, scheme, fit, dm) if eigen_on else (None, NOT_COMPUTED)
             lines.append(_macro(f"Unsafe{short}{macro}", _fmt(unsafe, "{:.2f}")))
             lines.append(_macro(f"UnsafeWhere{short}{macro}", where))
+            unsafe, convention = worst_unsafe_any_convention(data.alpha, scheme, fit) if eigen_on else (None, NOT_COMPUTED)
+            lines.append(_macro(f"UnsafeAny{short}{macro}", _fmt(unsafe, "{:.2f}")))
+            lines.append(_macro(f"UnsafeAnyWhere{short}{macro}", convention))
         row = alpha_row(data.alpha, "eigen", scheme, smallest, "linearized", dm) if eigen_on else None
         lines.append(_macro(f"AlphaSmallN{macro}", _alpha_fmt(row)))
     row = alpha_row(data.alpha, "eigen", "euler", largest, "linearized", dm) if eigen_on else None
@@ -554,9 +576,11 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
             _macro("ValidationAgreement", _validation_agreement(validation)),
             _macro("ValidationBetas", _list(sorted(validation.beta.unique()))),
             _macro("ValidationFamilies", _list(list(dict.fromkeys(validation.perturbation)), "{}")),
+            # Table 4's caption names the bond it measured (it said "the composite 3D prediction" whatever ran)
+            _macro("ValidationBond", _list([BOND_LABEL[b] for b in dict.fromkeys(validation.bond)], "{}")),
         ]
     else:
-        lines += [_macro(m, NOT_COMPUTED) for m in ("ValidationAgreement", "ValidationBetas", "ValidationFamilies")]
+        lines += [_macro(m, NOT_COMPUTED) for m in ("ValidationAgreement", "ValidationBetas", "ValidationFamilies", "ValidationBond")]
     detector = data.detector
     names = (
         "DetectorBiasDefault",

@@ -26,11 +26,17 @@ ALPHA_FORMATS = {
 def tex_number(value: float, digits: int = 3) -> str:
     r"""``value`` to ``digits`` significant digits, as LaTeX (and matplotlib's
     mathtext): plain where ``%g`` prints it plainly, else
-    ``$m \times 10^{e}$`` (not ``1.9e+03``)."""
-    text = f"{value:.{digits}g}"
-    if "e" not in text:
-        return text
-    mantissa, exponent = text.split("e")
+    ``$m \times 10^{e}$`` (not ``1.9e+03``). Trailing zeros are kept where
+    rounding made them (6002.6 is ``6.00\times 10^{3}``, not ``6\times
+    10^{3}``, which claims one digit) and dropped where the value is exactly
+    what they print (a setting such as ``1e-6`` is ``1\times 10^{-6}``)."""
+    text = f"{value:#.{digits}g}"
+    if float(text) == value:
+        text = f"{value:.{digits}g}"
+    mantissa, _, exponent = text.partition("e")
+    mantissa = mantissa.rstrip(".")
+    if not exponent:
+        return mantissa
     return f"${mantissa}\\times 10^{{{int(exponent)}}}$"
 
 
