@@ -958,8 +958,8 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     0.00562 (two rows of one method, two definitions), labelled LIGGGHTS'
     wall time "CPU", and typed "the bisection by far the slowest". One row
     per method, its clock named, the text printed from that row."""
-    from fiberdt.presentation.paper import cost_ranking, costs_table
-    from fiberdt.presentation.tables import tex_number
+    from fiberdt.presentation.paper import cost_ranking
+    from fiberdt.presentation.tables import costs_table, tex_number
     from fiberdt.study.method_costs import method_costs
 
     sample = pd.DataFrame({"n_particles": [100, 100], "cpu_modal_s": [0.002, 0.003], "cpu_dense_s": [1.0, 1.02]})
@@ -1110,7 +1110,8 @@ def test_the_wide_tables_are_split_or_wrapped_to_fit_at_8pt():
     LIGGGHTS geometries) and the costs' text columns wrap."""
     import re
 
-    from fiberdt.presentation.paper import costs_table, published_table
+    from fiberdt.presentation.paper import published_table
+    from fiberdt.presentation.tables import costs_table
 
     row = {"method": "liggghts", "system": "x", "n_particles": 11, "published_alpha": 2.93, "damping_mass": "full"}
     row |= {"reference_step": "dt_guo", "convention_source": "inferred", "published_convention": True}
@@ -1250,7 +1251,7 @@ def test_the_free_fiber_and_fork_example_sentences_follow_their_tables():
     assert "a free fiber of 11 spheres keeps zero angular momentum with Guo's bond and the LIGGGHTS (composite) bond" in text
     assert "(at most $5\\times 10^{-16}$ of the fork's largest)" in text and "up to 4 times that angle" in text and "$\\beta = 100$" in text
     assert "as the closed form $g^T C x_0$ says ($g$ a small rigid rotation of the fiber, $C$ its damping matrix, " in text
-    assert "$x_0$ the released state; to $1\\times 10^{-7}$, relative)" in text and "effective damping mass" in text
+    assert "$x_0$ the released state; to $1.0\\times 10^{-7}$, relative)" in text and "effective damping mass" in text
     assert "is 5 to 50 times the strain energy" in text and text.endswith("the dashpots do work on the fiber")
     decks = pd.DataFrame(
         [

@@ -1,7 +1,7 @@
 """Rule method_costs: the cost of each method side by side, from the
 pipeline's benchmarks and in-process timings."""
 
-from fiberdt.presentation.tables import to_latex, to_markdown
+from fiberdt.presentation.tables import costs_table, to_markdown
 from fiberdt.study.atomic import write_csv, write_text
 from fiberdt.study.grid import read_table
 from fiberdt.study.labels import LIGGGHTS_BOND_LABELS
@@ -27,7 +27,6 @@ table = method_costs(
     blind,
 )
 log.info("\n%s", table.to_string())
-formats = COST_FORMATS
 write_csv(snakemake.output.csv, table)
-write_text(snakemake.output.tex, to_latex(table, formats))
-write_text(snakemake.output.md, to_markdown(table, formats))
+write_text(snakemake.output.tex, costs_table(table))
+write_text(snakemake.output.md, to_markdown(table, COST_FORMATS))

@@ -6,7 +6,6 @@ from fiberdt.presentation.paper import (
     PaperData,
     alpha_table,
     bonds_table,
-    costs_table,
     derivations,
     fork_examples_table,
     fork_table,
@@ -14,6 +13,7 @@ from fiberdt.presentation.paper import (
     published_table,
     validation_table,
 )
+from fiberdt.presentation.tables import costs_table
 from fiberdt.study.alphas import read_alpha_tables
 from fiberdt.study.atomic import write_text
 from fiberdt.study.grid import read_table

@@ -1471,29 +1471,6 @@ def fork_table(fork: pd.DataFrame) -> str:
     return to_latex(frame, {"undamped, max": "{:.3f}", "damped, min": "{:.3f}", "max": "{:.3f}", "unsafe (%)": "{:.0f}"})
 
 
-_ASCII_EXPONENT = re.compile(r"\b(\d+(?:\.\d+)?)e([+-]\d+)\b")
-
-
-def _tex_exponent(match: re.Match) -> str:
-    return tex_number(float(match.group(0)), len(match.group(1).replace(".", "")))
-
-
-def costs_table(costs: pd.DataFrame) -> str:
-    """``costs.tex``: the method costs."""
-    names = {"seconds_per_point": "s/point", "seconds_total": "s total", "runs_per_point": "runs/point"}
-    shown = costs.copy()
-    # seconds to three digits with a LaTeX exponent where %g gives one (3.8e+03 printed as such)
-    for column in ("seconds_per_point", "seconds_total"):
-        shown[column] = [value if not math.isfinite(value) else TexMath(tex_number(value, 3)) for value in costs[column]]
-    # and the numbers in the prose of the detail column ("first guess 2e-06 s")
-    shown["detail"] = [TexMath(_ASCII_EXPONENT.sub(_tex_exponent, _tex_escape(text))) for text in costs.detail]
-    formats = {names[column]: fmt for column, fmt in COST_FORMATS.items() if column not in ("seconds_per_point", "seconds_total")}
-    # the text columns wrap, so that the table fits the text width at 8 pt
-    wrapped = {"method": "p{2.3cm}", "detail": "p{3.6cm}", "source": "p{1.9cm}"}
-    align = "".join(wrapped.get(c, "r" if pd.api.types.is_numeric_dtype(costs[c]) else "l") for c in costs.columns)
-    return to_latex(shown.rename(columns=names), formats, align)
-
-
 # ------------------------------------------------------------ time-step rules
 
 _DIGITS = ("Zero", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine")

@@ -5,11 +5,13 @@ is fixed by this code alone."""
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pandas as pd
 
 from ..study.alphas import NOT_IDENTIFIABLE
+from ..study.method_costs import COST_FORMATS
 
 #: Significant digits per column of the alpha tables.
 ALPHA_FORMATS = {
@@ -114,3 +116,27 @@ def to_latex(frame: pd.DataFrame, formats: dict[str, str] | None = None, align: 
     lines += [" & ".join(_tex_escape(c) for c in row) + r" \\" for row in formatted_rows(frame, formats)]
     lines += ["\\bottomrule", "\\end{tabular}"]
     return "\n".join(lines) + "\n"
+
+
+_ASCII_EXPONENT = re.compile(r"\b(\d+(?:\.\d+)?)e([+-]\d+)\b")
+
+
+def _tex_exponent(match: re.Match) -> str:
+    return tex_number(float(match.group(0)), len(match.group(1).replace(".", "")))
+
+
+def costs_table(costs: pd.DataFrame) -> str:
+    """The method costs as LaTeX: the paper's ``costs.tex`` and the
+    ``method_costs`` rule's ``method_costs.tex`` (one rendering for both)."""
+    names = {"seconds_per_point": "s/point", "seconds_total": "s total", "runs_per_point": "runs/point"}
+    shown = costs.copy()
+    # seconds to three digits with a LaTeX exponent where %g gives one (3.8e+03 printed as such)
+    for column in ("seconds_per_point", "seconds_total"):
+        shown[column] = [value if not math.isfinite(value) else TexMath(tex_number(value, 3)) for value in costs[column]]
+    # and the numbers in the prose of the detail column ("first guess 2e-06 s")
+    shown["detail"] = [TexMath(_ASCII_EXPONENT.sub(_tex_exponent, _tex_escape(text))) for text in costs.detail]
+    formats = {names[column]: fmt for column, fmt in COST_FORMATS.items() if column not in ("seconds_per_point", "seconds_total")}
+    # the text columns wrap, so that the table fits the text width at 8 pt
+    wrapped = {"method": "p{2.3cm}", "detail": "p{3.6cm}", "source": "p{1.9cm}"}
+    align = "".join(wrapped.get(c, "r" if pd.api.types.is_numeric_dtype(costs[c]) else "l") for c in costs.columns)
+    return to_latex(shown.rename(columns=names), formats, align)
