@@ -973,6 +973,8 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     blinds = {"composite bond": blind, "fork's bond": blind.assign(wall_s=6.0)}
     costs = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, bonds, blinds)
     assert costs.method.is_unique
+    # one figure per method: the eigen jobs' benchmark (job start-up included) was a second modal-solver row
+    assert costs.method.str.contains("modal solver").sum() == 1 and not costs.method.str.contains("DOE jobs \\(modal").any()
     # every bond its rows: the first bond's as the text quotes them, the others by name (the fork's were missing)
     fork = costs[costs.method.str.startswith("LIGGGHTS, fork's bond, ")].set_index("method")
     assert list(fork.index) == [
@@ -1070,7 +1072,12 @@ def test_the_published_verlet_value_names_every_map_that_gives_it():
     )
     text = published_matches(table, 2.82, 100)
     assert "VV closure with the full damping mass" in text and "VV exact with the effective damping mass" in text
-    assert text.count("2.8205") == 2
+    assert text.count("2.8205") == 2 and "poor fit" not in text
+    # a match whose fit misses the steps says so (VV exact, full mass against sqrt(Me/K): centered R^2 0.907)
+    table.loc[(table.scheme == "vv") & (table.damping_mass == "effective"), "adj_r2_centered"] = 0.907
+    assert "VV exact with the effective damping mass against $\\Delta t_{\\mathrm{Guo}}$ (2.8205, a poor fit: centered $R^2$ 0.907)" in (
+        published_matches(table, 2.82, 100)
+    )
 
 
 def test_the_build_refuses_an_overfull_box_above_a_few_points():
@@ -1292,7 +1299,7 @@ def test_the_decks_table_is_its_rows_under_both_bonds():
 def test_each_candidate_convention_is_read_with_its_fits_r2(repo):
     """The LIGGGHTS value's candidates, each with the fork's 3D alpha and the
     R^2 of the LIGGGHTS fits in it; fits far below 0.999 make a weak candidate."""
-    from fiberdt.presentation.paper import candidate_conventions_sentence
+    from fiberdt.presentation.paper import candidate_conventions_sentence, nearest_to_published, weak_candidates
     from fiberdt.study.reconciliation import read_published
 
     study = Study(validate_config({}))
@@ -1313,8 +1320,18 @@ def test_each_candidate_convention_is_read_with_its_fits_r2(repo):
     assert "the fork's 3D fiber 2.2000" in first and "$R^2$ 0.998 beside the published 0.999" in first and "weak" not in first
     assert second.startswith("effective mass against $\\Delta t_{\\mathrm{Guo}}$ (its example decks' step")
     assert "the fork's 3D fiber 3.1000" in second and "$R^2$ 0.910 beside the published 0.999, a weak candidate" in second
-    assert first.endswith("nearest to 2.93 in it LIGGGHTS oblique with the fork's bond 2.6000 (-11.3\\,\\%)")
-    assert second.endswith("nearest to 2.93 in it the 3D fiber with the fork's bond 3.1000 (+5.8\\,\\%)")
+    assert "nearest" not in text  # the nearest values are the next sentence's, each with its convention
+    # the nearest of all lay in the weak candidate and read as the answer: each candidate's nearest, weak said
+    nearest = nearest_to_published(compared, "liggghts", weak_candidates(data))
+    assert "is the 3D fiber with the fork's bond with the effective damping mass against $\\Delta t_{\\mathrm{Guo}}$, 3.1000" in nearest
+    assert "(+5.8\\,\\%, a weak candidate convention)" in nearest
+    assert nearest.endswith(
+        "; in the other candidate convention the nearest is LIGGGHTS oblique with the fork's bond 2.6000 (-11.3\\,\\%) "
+        "with the effective damping mass against $\\sqrt{M_e/K}$."
+    )
+    # the paper says that no measurement reproduces the value before any nearest one
+    template = (Path(__file__).resolve().parents[1] / "paper" / "paper.tex").read_text()
+    assert template.index("\\PubReproducedLiggghts") < template.index("\\PubLiggghtsCandidates") < template.index("\\PubNearestLiggghts")
 
 
 def test_dodged_series_are_inside_the_axes():
@@ -1446,3 +1463,36 @@ def test_the_bisection_history_title_is_in_symbols():
     row = pd.Series({"geometry": "head_on", "youngs_modulus": 5.5e9, "beta": 100.0, "velocity": 1.0, "damping_mass": "full"})
     title = figures.history_title(row)
     assert title == "head-on: $E$ = 5.5 GPa, $\\beta$ = 100, $v$ = 1 m/s\n(full damping mass)"
+
+
+def test_the_velocity_effect_is_given_per_bond():
+    """ "Up to 10.5 % at beta = 0" was the composite bond's; the fork's bond
+    reached 19.3 %. Each bond's spread comes from its own DOE."""
+    from fiberdt.study.velocity_effect import velocity_effect
+
+    study = Study(validate_config({}))
+    does = {}
+    for bond, undamped in (("composite", 0.105), ("fork", 0.193)):
+        rows = []
+        for beta, change in ((0.0, undamped), (50.0, 0.004)):
+            for velocity, factor in ((1.0, 1.0), (100.0, 1.0 - change)):
+                rows.append({"youngs_modulus": 1e9, "beta": beta, "geometry": "oblique", "damping_mass": "full"} | {"velocity": velocity})
+                rows[-1] |= {"dt_crit": 1e-7 * factor, "dt_predicted": 1e-7, "dt_axial": 1.1e-7, "dt_guo": 1e-7, "bond": bond}
+        frame = pd.DataFrame(rows)
+        filler = {"runs": 5, "steps": 1000, "wall_s": 1.0, "verdict_history": "[]", "start": "bracketed", "worker_restarts": 0}
+        filler |= {"predicted_mode": "axial", "dt_sqrt_me_k": 1e-7, "cpu_s": 1.0, "dt_unstable": 1.01e-7}
+        does[bond] = frame.assign(**filler, dt_ratio=frame.dt_crit / frame.dt_guo)
+    data = PaperData(
+        study=study,
+        alpha=alpha_table([]),
+        published=pd.DataFrame(columns=ALPHA_COLUMNS),
+        liggghts=does["composite"],
+        velocity_effect=velocity_effect(does["composite"]),
+        bond_does=does,
+    )
+    macros = macros_of(numbers(data))
+    assert macros["VelocityMaxUndamped"] == macros["VelocityMaxUndampedComposite"] == "10.5"
+    assert macros["VelocityMaxUndampedFork"] == "19.3" and macros["VelocityMaxDampedFork"] == "0.4"
+    template = (Path(__file__).resolve().parents[1] / "paper" / "paper.tex").read_text()
+    assert "the step of \\LiggghtsFirstBond{} differs by at most \\VelocityMaxDamped" in template
+    assert "\\VelocityMaxUndampedFork" in template

@@ -26,6 +26,7 @@ from ..study.labels import LIGGGHTS_BOND_LABELS
 from ..study.method_costs import COST_FORMATS
 from ..study.plan import Study, liggghts_method
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
+from ..study.velocity_effect import velocity_effect
 from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, tex_number, to_latex
 
 SCHEME_MACRO = {"euler": "Euler", "vv_paper": "VVpaper", "vv": "VV"}
@@ -509,6 +510,15 @@ ENERGY_CRITERION_TEXT = {
 }
 
 
+def velocity_spread(effect: pd.DataFrame) -> tuple[str, str]:
+    """The largest step difference between impact velocities (%, a velocity
+    effect table) at beta > 0 and at beta = 0, as printed."""
+    values = effect.dropna(subset=["percent_difference"])
+    damped = values[values.beta > 0].percent_difference.abs()
+    undamped = values[values.beta == 0].percent_difference.abs()
+    return _fmt(float(damped.max()) if len(damped) else None, "{:.2g}"), _fmt(float(undamped.max()) if len(undamped) else None, "{:.3g}")
+
+
 def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
     lig = data.study.liggghts
     bisection = lig.bisection
@@ -561,12 +571,11 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
     effect = data.velocity_effect
     if _present(effect):
         values = effect.dropna(subset=["percent_difference"])
-        damped = values[values.beta > 0].percent_difference.abs()
-        undamped = values[values.beta == 0].percent_difference.abs()
+        damped, undamped = velocity_spread(effect)
         lines += [
             _macro("VelocityWithinOne", f"{(values.percent_difference.abs() < 1).mean() * 100:.0f}"),
-            _macro("VelocityMaxDamped", _fmt(float(damped.max()) if len(damped) else None, "{:.2g}")),
-            _macro("VelocityMaxUndamped", _fmt(float(undamped.max()) if len(undamped) else None, "{:.3g}")),
+            _macro("VelocityMaxDamped", damped),
+            _macro("VelocityMaxUndamped", undamped),
         ]
     else:
         lines += [_macro(m, NOT_COMPUTED) for m in ("VelocityWithinOne", "VelocityMaxDamped", "VelocityMaxUndamped")]
@@ -665,6 +674,10 @@ def _bond_macros(data: PaperData) -> list[str]:
         # undamped per velocity, per bond: the fork's oblique impact at 100 m/s (0.807) went unreported
         undamped = doe[(doe.beta == 0) & (doe.damping_mass == data.study.primary_damping_mass)] if _present(doe) else None
         lines.append(_macro(f"UndampedByVelocity{macro}", undamped_by_velocity(undamped) if _present(undamped) else NOT_COMPUTED))
+        # the velocity effect per bond: the text gave the composite bond's 10.5 % as the study's (the fork's: 19.3 %)
+        spread = velocity_spread(velocity_effect(doe)) if _present(doe) else (NOT_COMPUTED, NOT_COMPUTED)
+        lines.append(_macro(f"VelocityMaxDamped{macro}", spread[0]))
+        lines.append(_macro(f"VelocityMaxUndamped{macro}", spread[1]))
         validation = data.bond_validations.get(bond)
         lines.append(_macro(f"ValidationBracket{macro}", validation_bracket(validation) if _present(validation) else NOT_COMPUTED))
         rows = blind[(blind.bond == bond) & blind.published_convention] if blind is not None else pd.DataFrame()
@@ -737,23 +750,47 @@ def _nearest_alpha(rows: pd.DataFrame):
     return best
 
 
-def nearest_to_published(reconciliation: pd.DataFrame, method: str) -> str:
+def nearest_to_published(reconciliation: pd.DataFrame, method: str, weak=frozenset()) -> str:
     """The sentence (with its full stop) naming which of this pipeline's
     alphas, in any convention, lies nearest a published one, and by how
-    much; empty when the study computes none to compare (the sentence
-    before it says so)."""
+    much; then, where the published value has other candidate conventions
+    (``published_convention`` rows), the nearest in each of them, so that
+    a nearest value in one candidate does not read as the answer. ``weak``:
+    the ``(damping_mass, reference_step)`` of weak candidates, said as such
+    (the nearest of all lay in a convention whose fits reach R^2 0.9). Empty
+    when the study computes none to compare (the sentence before it says
+    so)."""
     rows = reconciliation[reconciliation.method == method] if len(reconciliation) else reconciliation
     best = _nearest_alpha(rows)
     if best is None:
         return ""
     gap, label, value, row = best
-    return (
+
+    def weak_text(r) -> str:
+        return ", a weak candidate convention" if (r.damping_mass, r.reference_step) in weak else ""
+
+    text = (
         f"Of this pipeline's alphas at the published value's $N = {particle_count_label(row.n_particles)}$ (models and "
         "measurements, every convention) the nearest to the published "
         f"{float(row.published_alpha):g} is {label} with the "
         f"{row.damping_mass} damping mass against {REFERENCE_LABELS[row.reference_step]}, {value:.4f} "
-        f"({100 * gap:+.1f}\\,\\%)."
+        f"({100 * gap:+.1f}\\,\\%{weak_text(row)})"
     )
+    others = []
+    if "published_convention" in rows:
+        for _, candidate in rows[rows.published_convention.astype(bool)].iterrows():
+            if (candidate.damping_mass, candidate.reference_step) == (row.damping_mass, row.reference_step):
+                continue
+            nearest = _nearest_alpha(candidate.to_frame().T)
+            if nearest is not None:
+                g, lab, val, _ = nearest
+                others.append(
+                    f"{lab} {val:.4f} ({100 * g:+.1f}\\,\\%{weak_text(candidate)}) with the {candidate.damping_mass} damping mass "
+                    f"against {REFERENCE_LABELS[candidate.reference_step]}"
+                )
+    if others:
+        text += "; in the other candidate convention" + ("s" if len(others) > 1 else "") + " the nearest is " + _list(others, "{}")
+    return text + "."
 
 
 def _decimals(value: float) -> int:
@@ -799,21 +836,31 @@ def liggghts_reproduction(reconciliation: pd.DataFrame) -> str:
 WEAK_FIT_R2 = 0.99
 
 
-def _nearest_in_row(reconciliation: pd.DataFrame | None, published) -> str:
-    """Which of this pipeline's alphas in the reconciliation row of one
-    published value's convention lies nearest it: ``label value (+x %)``."""
-    if not _present(reconciliation):
-        return ""
-    rows = reconciliation[
-        (reconciliation.method == published.method)
-        & (reconciliation.damping_mass == published.damping_mass)
-        & (reconciliation.reference_step == published.reference_step)
+def _liggghts_fits(data: PaperData, damping_mass: str, reference_step: str, n: int) -> pd.DataFrame:
+    """The linearised LIGGGHTS fits (every bond and geometry) of one convention at ``n`` spheres."""
+    alpha = data.alpha
+    return alpha[
+        alpha.method.isin(data.study.liggghts_methods())
+        & (alpha.fit == "linearized")
+        & (alpha.damping_mass == damping_mass)
+        & (alpha.reference_step == reference_step)
+        & (alpha.n_particles == n)
     ]
-    best = _nearest_alpha(rows)
-    if best is None:
-        return ""
-    gap, label, value, _ = best
-    return f"{label} {value:.4f} ({100 * gap:+.1f}\\,\\%)"
+
+
+def weak_candidates(data: PaperData) -> frozenset:
+    """The ``(damping_mass, reference_step)`` of the published LIGGGHTS
+    value's candidate conventions whose LIGGGHTS fits all reach a centered
+    adjusted R^2 below :data:`WEAK_FIT_R2`."""
+    pub = data.published[data.published.method == "liggghts"]
+    if not len(pub) or data.alpha is None or data.alpha.empty:
+        return frozenset()
+    weak = set()
+    for row in pub.itertuples():
+        fits = _liggghts_fits(data, row.damping_mass, row.reference_step, int(row.n_particles))
+        if len(fits) and fits.adj_r2_centered.astype(float).max() < WEAK_FIT_R2:
+            weak.add((row.damping_mass, row.reference_step))
+    return frozenset(weak)
 
 
 def candidate_conventions_sentence(data: PaperData) -> str:
@@ -827,15 +874,10 @@ def candidate_conventions_sentence(data: PaperData) -> str:
     if not len(pub) or data.alpha is None or data.alpha.empty:
         return ""
     n = int(pub.n_particles.iloc[0])
+    weak = weak_candidates(data)
     parts = []
     for row in pub.itertuples():
-        fits = data.alpha[
-            data.alpha.method.isin(data.study.liggghts_methods())
-            & (data.alpha.fit == "linearized")
-            & (data.alpha.damping_mass == row.damping_mass)
-            & (data.alpha.reference_step == row.reference_step)
-            & (data.alpha.n_particles == n)
-        ]
+        fits = _liggghts_fits(data, row.damping_mass, row.reference_step, n)
         fork = alpha_row(data.alpha, "fiber3d", "vv", n, "linearized", row.damping_mass, system="fork", reference_step=row.reference_step)
         # the source's own words at the end of its path, "(its getMinDt, ...)"
         label = re.search(r"\(([^()]*)\)\s*$", str(getattr(row, "convention_path", "")))
@@ -844,13 +886,9 @@ def candidate_conventions_sentence(data: PaperData) -> str:
         text += f"the fork's 3D fiber {_alpha_fmt(fork)}"
         if len(fits):
             r2 = fits.adj_r2_centered.astype(float)
-            weak = r2.max() < WEAK_FIT_R2
             text += f", the LIGGGHTS fits' centered adjusted $R^2$ {value_range(r2, '{:.3f}')} beside the published {row.adj_r2:g}" + (
-                ", a weak candidate" if weak else ""
+                ", a weak candidate" if (row.damping_mass, row.reference_step) in weak else ""
             )
-        nearest = _nearest_in_row(data.reconciliation, row)
-        if nearest:
-            text += f", and nearest to {row.alpha:g} in it {nearest}"
         parts.append(text)
     count = {2: "two", 3: "three", 4: "four"}.get(len(parts), str(len(parts)))
     lead = "Its candidate convention" if len(parts) == 1 else f"Its {count} candidate conventions"
@@ -868,8 +906,11 @@ def published_matches(alpha: pd.DataFrame, published: float, n) -> str:
     rows = rows[[is_identified(r) and reproduces(r.alpha, published) for _, r in rows.iterrows()]]
     if not len(rows):
         return f"no eigen scheme or convention at $N = {particle_count_label(n)}$ gives {published:g}"
+    # a match whose fit misses the steps (centered R^2 below the weak-candidate bar) is said to be one
     parts = [
-        f"{SCHEMES[r.scheme].label} with the {r.damping_mass} damping mass against {REFERENCE_LABELS[r.reference_step]} ({r.alpha:.4f})"
+        f"{SCHEMES[r.scheme].label} with the {r.damping_mass} damping mass against {REFERENCE_LABELS[r.reference_step]} ({r.alpha:.4f}"
+        + (f", a poor fit: centered $R^2$ {r.adj_r2_centered:.3f}" if r.adj_r2_centered < WEAK_FIT_R2 else "")
+        + ")"
         for r in rows.sort_values(["scheme", "damping_mass", "reference_step"]).itertuples()
     ]
     return f"at $N = {particle_count_label(n)}$ the published {published:g} is given by " + _list(parts, "{}")
@@ -909,7 +950,7 @@ def _published_macros(data: PaperData) -> list[str]:
                 column = f"alpha_liggghts_{geometry}"
                 value = float(row[column].iloc[0]) if len(row) and column in row else None
                 lines.append(_macro(f"OursAtPub{macro}{gmacro}", _fmt(value, "{:.4f}")))
-    lines.append(_macro("PubNearestLiggghts", nearest_to_published(table, "liggghts")))
+    lines.append(_macro("PubNearestLiggghts", nearest_to_published(table, "liggghts", weak_candidates(data))))
     lines.append(_macro("PubLiggghtsCandidates", candidate_conventions_sentence(data)))
     lines.append(_macro("PubReproducedLiggghts", liggghts_reproduction(table)))
     verlet = data.published[(data.published.method == "eigen") & (data.published.scheme == "vv_paper")]
@@ -1247,6 +1288,8 @@ def numbers(data: PaperData) -> str:
         _macro("FitConfidencePercent", f"{100 * study.fit_confidence:g}"),
         _macro("ParticleCounts", _list(study.eigen.particles, "{:d}")),
         _macro("ThreeDParticleCounts", _list(study.fiber3d.particles, "{:d}")),
+        # the published table's dashes: the schemes the 3D DOE runs (the closure is not one by default)
+        _macro("ThreeDSchemes", _list([SCHEMES[s].label for s in study.fiber3d.schemes], "{}")),
         _macro("DampingMass", dm),
         _macro("DampingMasses", _list(study.damping_masses, "{}")),
         _macro("Solver", study.eigen.solver),

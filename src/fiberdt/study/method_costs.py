@@ -48,7 +48,11 @@ def method_costs(
         clock = "wall" if method.startswith("LIGGGHTS") else "CPU"
         rows.append(dict(zip(COST_COLUMNS, [method, detail, points, clock, per_point, total, runs, source], strict=True)))
 
-    if eigen_points:
+    sampled = solver_sample is not None and len(solver_sample) > 0
+    # the eigen jobs' benchmark only where no in-process sample times the
+    # solvers: beside it, it was a second figure for the modal solver
+    # (0.00556 s with job start-up against 0.002 s in process)
+    if eigen_points and not sampled:
         total = float(eigen_benchmarks.cpu_time.sum())
         add(
             "eigen DOE jobs (modal solver)",
@@ -59,7 +63,7 @@ def method_costs(
             np.nan,
             "benchmark",
         )
-    if solver_sample is not None and len(solver_sample):
+    if sampled:
         n = int(solver_sample.n_particles.iloc[0])
         for solver in ("modal", "dense"):
             per_point = float(solver_sample[f"cpu_{solver}_s"].mean())
