@@ -687,6 +687,7 @@ def test_the_paper_sets_the_bonds_side_by_side():
                     rows.append(table.assign(system=geometry, damping_mass=dm))
     alpha = pd.concat(rows, ignore_index=True)
     doe = pd.DataFrame({"beta": [0.0, 2.0, 50.0], "velocity": 1.0, "dt_crit": [1.0, 1.001, 0.999], "dt_predicted": [0.9, 1.0, 1.0]})
+    doe = doe.assign(youngs_modulus=1e9, geometry="oblique")
     # the other convention's points are not the primary convention's measurement (p. 10 had mixed them)
     other = doe.assign(dt_crit=[1.0, 1.5, 1.5], damping_mass="effective")
     doe = pd.concat([doe.assign(damping_mass=study.primary_damping_mass), other], ignore_index=True)
@@ -792,9 +793,14 @@ def test_fig1_every_legend_entry_can_be_found():
     crosswise markers lay under the oblique ones)."""
     eigen = {("vv", 10): eigen_doe("vv", 4.0), ("euler", 10): eigen_doe("euler", 4.0)}
     fiber3d = {(m, "vv", n): eigen_doe("vv", a, n) for m, a in (("guo", 6.0), ("composite", 5.0)) for n in (10, 5)}
+    # the fork's bond, axial-bound, on the chain's curve: its entry says so (it was hidden on it)
+    fiber3d[("fork", "vv", 10)] = eigen_doe("vv", 4.0, 10)
     fig = figures.dt_vs_beta(eigen, fiber3d, liggghts_doe_rows(), alpha_table([("eigen", "vv", 10, 4.0)]), 1e9, 100.0, 5)
     labels = {line.get_label() for line in figures.legend_handles(fig)}
     assert {"Guo", "3D fiber, Guo's bond (VV exact), N=10", "LIGGGHTS crosswise, 1 m/s", "LIGGGHTS oblique, 100 m/s"} <= labels
+    assert "3D fiber, the fork's bond (VV exact), N=10, on the chain's VV exact" in labels
+    assert "3D fiber, Guo's bond (VV exact), N=10" in labels  # not on the chain's curve: no such note
+    # composite at N = 10 (left) and N = 5 (right) share the figure's one legend: drawn apart
     assert figures.legend_problems(fig) == {}
     # the dodge moves ink only: the drawn data are the table's
     for line in figures.legend_handles(fig):
@@ -803,7 +809,7 @@ def test_fig1_every_legend_entry_can_be_found():
     # the lines through the DOE's levels (3D fibers, the axial prediction) are
     # the table's damped rows: no straight segment from the undamped step down
     lines = [line for line in figures.legend_handles(fig) if line.get_label().startswith(("3D fiber", "axial chain"))]
-    assert len(lines) == 4  # Guo's and the composite bond at N = 10 (left), the axial chain and composite at N = 5 (right)
+    assert len(lines) == 5  # Guo's, the composite and the fork's bond at N = 10 (left), the axial chain and composite at N = 5 (right)
     for line in lines:
         np.testing.assert_allclose(np.asarray(line.get_xdata(), dtype=float), [50.0, 100.0])
     plt.close(fig)
@@ -815,6 +821,22 @@ def test_entries_drawn_alike_are_found():
     ax.plot([1, 2, 3], [3, 2, 1], color="0.2", label="b")
     ax.plot([1, 2, 3], [2, 2, 2], color="0.2", linestyle="--", label="c")
     assert figures.legend_problems(fig).keys() == {"a", "b"}
+    plt.close(fig)
+
+
+def test_entries_drawn_alike_in_two_panels_of_one_legend_are_found():
+    """Fig. 1's composite fiber at N = 500 (left) and N = 11 (right) were one
+    style in the figure's shared legend; per-panel legends keep them apart."""
+    fig, (left, right) = plt.subplots(ncols=2)
+    left.plot([1, 2, 3], [1, 2, 3], color="0.15", linestyle="--", label="N=500")
+    right.plot([1, 2, 3], [3, 2, 1], color="0.15", linestyle="--", label="N=11")
+    left.legend()
+    right.legend()
+    assert figures.legend_problems(fig) == {}
+    left.get_legend().remove()
+    right.get_legend().remove()
+    fig.legend()
+    assert figures.legend_problems(fig).keys() == {"N=500", "N=11"}
     plt.close(fig)
 
 

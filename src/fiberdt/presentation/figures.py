@@ -23,7 +23,7 @@ from matplotlib.lines import Line2D
 from matplotlib.markers import MarkerStyle
 from matplotlib.patches import Circle
 from matplotlib.path import Path as MplPath
-from matplotlib.transforms import offset_copy
+from matplotlib.transforms import Affine2D, offset_copy
 
 from ..physics.reference_steps import model_ratio
 from ..physics.schemes import SCHEMES
@@ -93,6 +93,10 @@ RULES_ZOOM = 2.0
 #: The widest the dodged series of one axes may spread (points): with many
 #: series (17 rules) a fixed step drew a beta = 0 marker near beta = 25.
 DODGE_SPAN = 16.0
+#: The share of the gap between levels that dodged series spread over on a
+#: linear axis (:func:`_dodged`'s ``spacing``): neighbouring levels' groups
+#: stay apart.
+DODGE_SHARE = 0.6
 COLUMN_WIDTH = 3.4  # inches, one column of a two-column paper
 RC = {
     "font.size": 8,
@@ -360,9 +364,12 @@ def legend_problems(fig: plt.Figure) -> dict[str, str]:
     * marker series more than :data:`COVERED_SHARE` of whose markers' ink
       lies under markers and lines drawn after them (matplotlib draws by
       z-order, then in the order of plotting);
-    * entries of one panel whose styles cannot be told apart from another
-      entry's there (same marker, fill and line style, colours closer than
-      :data:`COLOUR_DISTANCE`, sizes within :data:`SIZE_RATIO`);
+    * entries whose styles cannot be told apart from another entry's in the
+      same legend (same marker, fill and line style, colours closer than
+      :data:`COLOUR_DISTANCE`, sizes within :data:`SIZE_RATIO`): the
+      entries of one panel, or of every panel where one figure legend
+      gathers them (Fig. 1's composite fiber at N = 500, left, and N = 11,
+      right, were two entries of one style in its shared legend);
     * a legend box over drawn data (key :data:`LEGEND_BOX`).
     """
     fig.draw_without_rendering()  # the final layout and limits place the markers
@@ -370,18 +377,21 @@ def legend_problems(fig: plt.Figure) -> dict[str, str]:
     covered = _under_legends(fig)
     if covered:
         problems[LEGEND_BOX] = f"covers {covered} drawn points or patches"
+    panels = []
     for ax in fig.axes:
         lines = sorted(enumerate(ax.get_lines()), key=lambda item: (item[1].get_zorder(), item[0]))
         drawn = [_Drawn(ax, line, k) for k, (_, line) in enumerate(lines)]
-        labelled = [d for d in drawn if not d.line.get_label().startswith("_") and len(d.positions)]
+        panels.append((drawn, [d for d in drawn if not d.line.get_label().startswith("_") and len(d.positions)]))
+    shared = [d for _, labelled in panels for d in labelled] if fig.legends else None
+    for drawn, labelled in panels:
         for d in labelled:
             label = d.line.get_label()
             share = _covered_share(d, [o for o in drawn if o.order > d.order]) if d.marker else 0.0
-            alike = [o.line.get_label() for o in labelled if o.line.get_label() != label and _alike(d.line, o.line)]
+            alike = [o.line.get_label() for o in (shared or labelled) if o.line.get_label() != label and _alike(d.line, o.line)]
             if share > COVERED_SHARE:
                 problems.setdefault(label, f"{100 * share:.0f} % of its markers lie under later artists")
             elif alike:
-                problems.setdefault(label, f"drawn like {', '.join(alike)}")
+                problems.setdefault(label, f"drawn like {', '.join(dict.fromkeys(alike))}")
     return problems
 
 
@@ -487,15 +497,30 @@ def _references(ax, references: pd.DataFrame | pd.Series | None, x: str | None, 
             ax.plot(references[x] / 1e9, references[column], linewidth=0.9, **style)
 
 
-def _dodged(ax, k: int, count: int, step: float = DODGE):
+def _dodged(ax, k: int, count: int, step: float = DODGE, spacing: float | None = None):
     """The data transform of series ``k`` of ``count`` that may coincide,
     shifted sideways by its own multiple of ``step`` points (centred;
     a smaller step where ``count`` series would spread wider than
     :data:`DODGE_SPAN`): each point is drawn at its data value, beside the
     others' markers. The drawn data stay the table's (``get_xdata``); only
-    the ink moves."""
+    the ink moves.
+
+    ``spacing``: the gap between neighbouring levels on a linear x axis
+    (data units). Then the series spread over :data:`DODGE_SHARE` of it, in
+    data units, whatever the print size: in points, 12 series at 15 beta
+    levels spread wider than the gap, and beta = 0 markers stood among
+    beta = 14.3's."""
+    if spacing is not None:
+        shift = DODGE_SHARE * spacing * (k - (count - 1) / 2) / (count - 1) if count > 1 else 0.0
+        return Affine2D().translate(shift, 0.0) + ax.transData
     step = min(step, DODGE_SPAN / (count - 1)) if count > 1 else 0.0
     return offset_copy(ax.transData, fig=ax.figure, x=step * (k - (count - 1) / 2), y=0.0, units="points")
+
+
+def level_spacing(values) -> float | None:
+    """The smallest gap between the distinct ``values`` (None for fewer than two)."""
+    levels = np.unique(np.asarray(values, dtype=float))
+    return float(np.min(np.diff(levels))) if len(levels) > 1 else None
 
 
 def _within_limits(ax, x, y) -> None:
@@ -519,6 +544,8 @@ def _liggghts_points(ax, liggghts: pd.DataFrame, x: str, scale: float = 1.0) -> 
     velocities = sorted(liggghts.velocity.unique())
     geometries = [g for g in GEOMETRY_STYLE if g in set(liggghts.geometry)]
     series = [(g, v) for g in geometries for v in velocities]
+    # against beta (a linear axis) the series of a level spread over part of its gap
+    spacing = level_spacing(liggghts[x] * scale) if x == "beta" else None
     for k, (geometry, velocity) in enumerate(series):
         style = GEOMETRY_STYLE[geometry]
         data = liggghts[(liggghts.geometry == geometry) & (liggghts.velocity == velocity)].sort_values(x)
@@ -536,7 +563,7 @@ def _liggghts_points(ax, liggghts: pd.DataFrame, x: str, scale: float = 1.0) -> 
                 **({"edge": OPEN_EDGE} if open_marker else {}),
             },
             f"LIGGGHTS {style['label']}, {velocity:g} m/s",
-            transform=_dodged(ax, k, len(series)),
+            transform=_dodged(ax, k, len(series), spacing=spacing),
             # outlines over the filled markers beside them: a filled marker
             # drawn later covered most of its open neighbour's ring
             zorder=2.6 if open_marker else 2.5,
@@ -565,6 +592,18 @@ def _damped(frame: pd.DataFrame) -> pd.DataFrame:
     (on the log axis a drop by more than ten times at the default levels), which no
     data support; the fitted curves show that stretch."""
     return frame[frame.beta > 0]
+
+
+#: A drawn step series within this of another at every shared level lies on it.
+ON_CURVE_TOLERANCE = 1e-3
+
+
+def _on_curve(series: pd.DataFrame, other: pd.DataFrame) -> bool:
+    """Whether the steps of ``series`` equal those of ``other`` to
+    :data:`ON_CURVE_TOLERANCE` at every beta both have (at least two)."""
+    merged = series[["beta", "dt_crit"]].merge(other[["beta", "dt_crit"]], on="beta", suffixes=("", "_other"))
+    merged = merged[merged.dt_crit_other > 0]
+    return len(merged) >= 2 and bool((np.abs(merged.dt_crit / merged.dt_crit_other - 1.0) <= ON_CURVE_TOLERANCE).all())
 
 
 @_rc
@@ -604,15 +643,13 @@ def dt_vs_beta(
             continue
         data = _damped(frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta"))
         # drawn over the chain's markers (the fork's bond, axial-bound, lies on
-        # the chain's curve); no dots at the DOE levels: they lay under the
-        # LIGGGHTS markers and the hidden-legend check flagged them
-        ax.plot(
-            data.beta,
-            data.dt_crit,
-            linewidth=0.9,
-            zorder=3.0,
-            **{**MODEL_STYLE[model], "label": f"{MODEL_STYLE[model]['label']} (VV exact), N={n}"},
-        )
+        # the chain's curve, and its entry says so); no dots at the DOE levels:
+        # they lay under the LIGGGHTS markers and the hidden-legend check flagged them
+        label = f"{MODEL_STYLE[model]['label']} (VV exact), N={n}"
+        chain = eigen.get(("vv", n))
+        if chain is not None and _on_curve(data, chain[chain.youngs_modulus == _nearest(chain.youngs_modulus, youngs_modulus)]):
+            label += ", on the chain's VV exact"
+        ax.plot(data.beta, data.dt_crit, linewidth=0.9, zorder=3.0, **{**MODEL_STYLE[model], "label": label})
         references = data if references is None else references
     _references(ax, references.iloc[0] if references is not None else None, None, hertz_velocity)
     ax.set_title(f"eigen methods, E = {youngs_modulus / 1e9:.3g} GPa; thin lines: fitted", fontsize=7)
@@ -632,10 +669,11 @@ def dt_vs_beta(
         for (model, scheme, n), frame in sorted((fiber3d or {}).items()):
             if model == "composite" and scheme == "vv" and n == liggghts_particles:
                 ref = _damped(frame[frame.youngs_modulus == _nearest(frame.youngs_modulus, youngs_modulus)].sort_values("beta"))
+                # thicker than the left panel's N = 500 line: one legend holds both
                 right.plot(
                     ref.beta,
                     ref.dt_crit,
-                    linewidth=0.9,
+                    linewidth=1.6,
                     **{**MODEL_STYLE["composite"], "label": f"{MODEL_STYLE['composite']['label']} (VV exact), N={n}"},
                 )
         _references(right, references.iloc[0] if references is not None else data.iloc[0], None, hertz_velocity)
@@ -805,6 +843,7 @@ def residuals(fits: Mapping[tuple[str, str, str, int], pd.DataFrame]) -> plt.Fig
     fig, axes = _figure(2.9, ncols=2, width=2 * COLUMN_WIDTH, sharey=True)
     for ax, fit in zip(axes, FIT_NAMES, strict=True):
         ordered = sorted(fits.items(), key=_residual_order)
+        spacing = level_spacing(np.concatenate([t.beta.to_numpy(dtype=float) for _, t in ordered])) if ordered else None
         for k, ((method, system, scheme, n), table) in enumerate(ordered):
             if method.startswith("liggghts"):  # a LIGGGHTS method of any bond: the system is the geometry
                 style = {**GEOMETRY_STYLE[system], "size": 3.5, "fill": "full"}
@@ -817,7 +856,8 @@ def residuals(fits: Mapping[tuple[str, str, str, int], pd.DataFrame]) -> plt.Fig
                 rows = rows[rows.reference_step == "dt_guo"]
             relative = 100 * rows.residual / rows.observed
             # residuals of the schemes and N nearly coincide: each series a few points aside (_dodged)
-            _marker(ax, rows.beta, relative, style, label, alpha=0.8, transform=_dodged(ax, k, len(ordered)))
+            transform = _dodged(ax, k, len(ordered), spacing=spacing)
+            _marker(ax, rows.beta, relative, style, label, alpha=0.8, transform=transform)
             _within_limits(ax, rows.beta, relative)
         ax.axhline(0.0, color="0.3", linewidth=0.8)
         ax.set_yscale("symlog", linthresh=1.0)
