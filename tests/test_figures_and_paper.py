@@ -1518,3 +1518,39 @@ def test_the_velocity_effect_is_given_per_bond():
     template = (Path(__file__).resolve().parents[1] / "paper" / "paper.tex").read_text()
     assert "the step of \\LiggghtsFirstBond{} differs by at most \\VelocityMaxDamped" in template
     assert "\\VelocityMaxUndampedFork" in template
+
+
+def test_a_figure_legend_fits_the_figure():
+    """Fig. 1's legend grew past both edges of the figure with one long
+    entry and the saved PNG cut it: the legend takes fewer columns, and a
+    legend wider than the figure is a legend problem."""
+    fig, ax = plt.subplots(figsize=(3.0, 2.0), layout="constrained")
+    for k in range(6):
+        ax.plot([0, 1], [k, k], color=f"C{k}", label=f"legend entry number {k}")
+    fig.legend(loc="outside lower center", ncol=3)
+    assert figures.LEGEND_BOX in figures.legend_problems(fig)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(3.0, 2.0), layout="constrained")
+    for k in range(6):
+        ax.plot([0, 1], [k, k], color=f"C{k}", label=f"legend entry number {k}")
+    figures._legend_below(fig, ax, ncol=3)
+    assert len(fig.legends) == 1 and fig.legends[0]._ncols < 3
+    assert figures.LEGEND_BOX not in figures.legend_problems(fig)
+    plt.close(fig)
+
+
+def test_an_axis_label_past_the_figure_edge_is_found():
+    """Fig. 6's y label ran past the figure's top and printed "... log beyo"."""
+    effect = pd.DataFrame(
+        [
+            {"youngs_modulus": 1e9, "beta": beta, "geometry": g, "damping_mass": "full", "velocity_ref": 1.0, "velocity": 100.0}
+            | {"dt_ref": 1e-7, "dt": 1e-7 * (1 + d), "percent_difference": 100 * d}
+            for beta, d in ((0.0, -0.105), (50.0, 0.004), (100.0, -0.002))
+            for g in ("head_on", "crosswise", "oblique")
+        ]
+    )
+    fig = figures.velocity_effect(effect)
+    assert figures.CUT_TEXT not in figures.legend_problems(fig)
+    fig.axes[0].set_ylabel("difference of $\\Delta t_c$ (%; linear within $\\pm$1, log beyond)")  # the old label
+    assert figures.CUT_TEXT in figures.legend_problems(fig)
+    plt.close(fig)

@@ -180,3 +180,44 @@ def test_the_bisection_fallback_finds_a_crossing_through_noise():
     low, high = bisect_boundary(lambda x: x - 0.3 + 1e-13 * rng.normal() <= 0, 0.0, 1.0, rtol=1e-15)
     crossing = 0.5 * (low + high)
     assert crossing == pytest.approx(0.3, abs=1e-12)
+
+
+def _stacked_svd_complement(stiffness, damping):
+    """The rigid complement as the stacked SVD of [W; B] gives it (the oracle)."""
+    _, singular, vt = np.linalg.svd(np.vstack([stiffness, damping]))
+    return vt[: int((singular > 1e-10 * singular[0]).sum())].T
+
+
+@pytest.mark.parametrize("beta", [0.0, 1.0, 100.0])
+@pytest.mark.parametrize("model", ["guo", "fork"])
+@pytest.mark.parametrize("spheres", [100, pytest.param(500, marks=pytest.mark.slow)])
+def test_the_rigid_complement_is_the_stacked_svds(beta, model, spheres):
+    """The complement of the common null space of W and B from W's
+    eigensolve and a small SVD spans what the SVD of [W; B] spans: on each
+    mirror half of a long fiber's bending block, whose softest
+    bending modes lie within a few orders of the tolerance, undamped,
+    damped, and with the fork's unsymmetric damping (N = 100 in the fast
+    tests)."""
+    from fiberdt.physics.bonds import BondTerms
+    from fiberdt.physics.fiber import Fiber
+    from fiberdt.physics.fiber3d import BLOCKS, assemble, euler_critical_step, mass_scaled, reflection_bases, sparse_congruence
+    from fiberdt.physics.material import Material
+    from fiberdt.physics.stability import _rigid_complement
+
+    fiber = Fiber(Material(radius=1e-3, density=2500.0, poisson=0.3), 1e9, beta, "full", spheres)
+    k, c = mass_scaled(*assemble(BondTerms.of(fiber, model), spheres, BLOCKS["bending"]))
+    w, b = -k.dense(), -c.dense()
+    for half in reflection_bases(spheres, BLOCKS["bending"]):
+        hw, hb = sparse_congruence(half, w), sparse_congruence(half, b)
+        np.testing.assert_allclose(hw, half.T @ w @ half, rtol=0, atol=1e-12 * np.abs(w).max())
+        basis, oracle = _rigid_complement(hw, hb), _stacked_svd_complement(hw, hb)
+        assert basis.shape == oracle.shape and basis.shape[1] < hw.shape[0]  # as many rigid motions removed
+        np.testing.assert_allclose(basis.T @ basis, np.eye(basis.shape[1]), atol=1e-12)
+        # what is removed is rigid: [W; B] vanishes on it (to round-off of the largest entries)
+        removed = np.eye(hw.shape[0]) - basis @ basis.T
+        scale = max(np.abs(hw).max(), np.abs(hb).max(), 1.0)
+        assert np.abs(np.vstack([hw, hb]) @ removed).max() <= 1e-12 * scale * hw.shape[0]
+        # and the step it gives is the oracle's (the soft modes make both null spaces exact to ~1e-8 only)
+        if beta > 0:
+            steps = [euler_critical_step(-(q.T @ hw @ q), -(q.T @ hb @ q)) for q in (basis, oracle)]
+            assert steps[0] == pytest.approx(steps[1], rel=1e-10)

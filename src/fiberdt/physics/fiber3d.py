@@ -214,6 +214,19 @@ def _bisect_definite(stable, k_max, c_max, rtol):
     return np.where(finite, high, np.inf)
 
 
+def sparse_congruence(basis: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """``basis.T @ matrix @ basis`` for a basis with a few entries per
+    column (a mirror basis has one or two): O(entries x n) instead of two
+    dense products (a fifth of the 3D Euler DOE's time at N = 500)."""
+    rows, columns = np.nonzero(basis)
+    values = basis[rows, columns]
+    left = np.zeros((basis.shape[1], matrix.shape[1]))
+    np.add.at(left, columns, values[:, None] * matrix[rows])
+    out = np.zeros((basis.shape[1], basis.shape[1]))
+    np.add.at(out.T, columns, values[:, None] * left[:, rows].T)
+    return out
+
+
 def reflection_bases(spheres: int, dofs: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
     """Orthonormal bases of the even and odd subspaces of the mirror that
     maps sphere i to sphere N-1-i (translations along the fiber and
@@ -427,7 +440,7 @@ def block_critical_step(
         halves = reflection_bases(mass.size // len(dofs), dofs) if mirror else (np.eye(mass.size),)
         steps = []
         for half in halves:
-            hw, hb = half.T @ w @ half, half.T @ b @ half
+            hw, hb = sparse_congruence(half, w), sparse_congruence(half, b)
             basis = _rigid_complement(hw, hb)
             if basis.shape[1]:
                 steps.append(euler_critical_step(-(basis.T @ hw @ basis), -(basis.T @ hb @ basis)))

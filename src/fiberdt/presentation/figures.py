@@ -140,8 +140,15 @@ def _legend_below(fig: plt.Figure, axes, ncol: int = 2) -> None:
             if label not in labels:
                 handles.append(handle)
                 labels.append(label)
-    if handles:
-        fig.legend(handles, labels, loc="outside lower center", ncol=ncol, frameon=False)
+    # as many columns as fit the figure's width (a long entry pushed Fig. 1's
+    # three columns past both edges, and the saved figure cut them)
+    for columns in range(ncol, 0, -1):
+        if not handles:
+            return
+        legend = fig.legend(handles, labels, loc="outside lower center", ncol=columns, frameon=False)
+        if columns == 1 or legend.get_window_extent(fig.canvas.get_renderer()).width <= fig.bbox.width:
+            return
+        legend.remove()
 
 
 def _rc(function):
@@ -335,6 +342,25 @@ def _alike(a: Line2D, b: Line2D) -> bool:
 
 #: The key of :func:`legend_problems` for a legend box over the data.
 LEGEND_BOX = "(legend box)"
+#: The key of :func:`legend_problems` for titles and axis labels that run
+#: past the figure's edge (Fig. 6's y label printed "... log beyo").
+CUT_TEXT = "(cut text)"
+
+
+def _cut_texts(fig: plt.Figure) -> list[str]:
+    """The axis labels and titles of ``fig`` that do not lie inside it."""
+    renderer = fig.canvas.get_renderer()
+    inside = fig.bbox.padded(0.5)
+    cut = []
+    for ax in fig.axes:
+        texts = [ax.xaxis.label, ax.yaxis.label, ax.title, ax._left_title, ax._right_title]
+        for text in texts:
+            if not text.get_visible() or not text.get_text():
+                continue
+            box = text.get_window_extent(renderer)
+            if box.x0 < inside.x0 or box.x1 > inside.x1 or box.y0 < inside.y0 or box.y1 > inside.y1:
+                cut.append(repr(text.get_text()))
+    return cut
 
 
 def _under_legends(fig: plt.Figure) -> int:
@@ -370,13 +396,21 @@ def legend_problems(fig: plt.Figure) -> dict[str, str]:
       entries of one panel, or of every panel where one figure legend
       gathers them (Fig. 1's composite fiber at N = 500, left, and N = 11,
       right, were two entries of one style in its shared legend);
-    * a legend box over drawn data (key :data:`LEGEND_BOX`).
+    * a legend box over drawn data, or a figure legend wider than the
+      figure (key :data:`LEGEND_BOX`).
     """
     fig.draw_without_rendering()  # the final layout and limits place the markers
     problems: dict[str, str] = {}
     covered = _under_legends(fig)
     if covered:
         problems[LEGEND_BOX] = f"covers {covered} drawn points or patches"
+    for legend in fig.legends:
+        box = legend.get_window_extent()
+        if box.x0 < fig.bbox.x0 - 0.5 or box.x1 > fig.bbox.x1 + 0.5:
+            problems[LEGEND_BOX] = f"wider than the figure ({box.width:.0f} of {fig.bbox.width:.0f} px): cut at the edges"
+    cut = _cut_texts(fig)
+    if cut:
+        problems[CUT_TEXT] = "; ".join(cut)
     panels = []
     for ax in fig.axes:
         lines = sorted(enumerate(ax.get_lines()), key=lambda item: (item[1].get_zorder(), item[0]))
@@ -904,7 +938,7 @@ def velocity_effect(effect: pd.DataFrame) -> plt.Figure:
     ax.axhline(0.0, color="0.3", linewidth=0.8)
     ax.set_yscale("symlog", linthresh=1.0)
     ax.set_xlabel(r"bond damping coefficient $\beta$ (-)")
-    ax.set_ylabel(r"difference of $\Delta t_c$ (%; linear within $\pm$1, log beyond)")
+    ax.set_ylabel("difference of $\\Delta t_c$ (%)\nlinear within $\\pm$1, log beyond")
     _legend_below(fig, ax, ncol=3)
     return fig
 
