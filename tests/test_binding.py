@@ -79,3 +79,14 @@ def test_the_figure_draws_the_tables_rows(sweeps):
     labels = [t.get_text() for t in fig.axes[0].get_yticklabels()]
     assert labels == [r"$\infty$" if np.isinf(n) else str(int(n)) for n in sorted(position)]
     plt.close(fig)
+
+
+def test_three_panels_are_drawn_at_the_text_width(sweeps):
+    """The paper sets the figure at the text width: three column-wide
+    panels (10.2 in) printed at 0.64 of their size, ticks at about 4.5 pt."""
+    table = binding_families(sweeps)
+    table = pd.concat([table, table[table.model == "guo"].assign(model="composite")], ignore_index=True)
+    fig = figures.binding_modes(table, ["guo", "composite", "fork"])
+    assert fig.get_figwidth() <= 2 * figures.COLUMN_WIDTH
+    assert figures.legend_problems(fig) == {}
+    figures.plt.close(fig)

@@ -1554,3 +1554,10 @@ def test_an_axis_label_past_the_figure_edge_is_found():
     fig.axes[0].set_ylabel("difference of $\\Delta t_c$ (%; linear within $\\pm$1, log beyond)")  # the old label
     assert figures.CUT_TEXT in figures.legend_problems(fig)
     plt.close(fig)
+
+
+def test_the_paper_cites_in_brackets():
+    """With numeric citations \\citealp prints a bare number ("40 % for
+    fewer; 2)"): the paper cites with \\citep or \\citet only."""
+    template = (Path(__file__).resolve().parents[1] / "paper" / "paper.tex").read_text()
+    assert not re.search(r"\\\\cite(alp|alt|num)\\b", template)

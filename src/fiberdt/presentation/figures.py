@@ -992,7 +992,9 @@ def binding_modes(table: pd.DataFrame, models: Sequence[str] | None = None) -> p
     the order of ``models`` (default: the table's). ``table``: the rows of
     one damping convention of :func:`fiberdt.study.binding.binding_families`."""
     models = list(models) if models is not None else list(dict.fromkeys(table.model))
-    fig, axes = _figure(3.2, ncols=len(models), width=max(len(models), 1) * COLUMN_WIDTH, sharey=True)
+    # at most the text's width: three column-wide panels printed at 0.64 of
+    # their size, ticks and legend at about 4.5 pt
+    fig, axes = _figure(3.2, ncols=len(models), width=min(max(len(models), 1), 2) * COLUMN_WIDTH, sharey=True)
     colors = plt.get_cmap("viridis")
     image = None
     # the colour scale spans the data (0.5 clipped Guo's bond at N = 2, 0.461), and at least 0.5 to 1
