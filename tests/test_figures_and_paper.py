@@ -795,7 +795,9 @@ def test_fig1_every_legend_entry_can_be_found():
     fiber3d = {(m, "vv", n): eigen_doe("vv", a, n) for m, a in (("guo", 6.0), ("composite", 5.0)) for n in (10, 5)}
     # the fork's bond, axial-bound, on the chain's curve: its entry says so (it was hidden on it)
     fiber3d[("fork", "vv", 10)] = eigen_doe("vv", 4.0, 10)
-    fig = figures.dt_vs_beta(eigen, fiber3d, liggghts_doe_rows(), alpha_table([("eigen", "vv", 10, 4.0)]), 1e9, 100.0, 5)
+    doe = liggghts_doe_rows().assign(bond="composite")
+    fig = figures.dt_vs_beta(eigen, fiber3d, doe, alpha_table([("eigen", "vv", 10, 4.0)]), 1e9, 100.0, 5)
+    assert fig.axes[1].get_title() == "LIGGGHTS bisection, composite bond, N = 5 per fiber"  # the bond its points are
     labels = {line.get_label() for line in figures.legend_handles(fig)}
     assert {"Guo", "3D fiber, Guo's bond (VV exact), N=10", "LIGGGHTS crosswise, 1 m/s", "LIGGGHTS oblique, 100 m/s"} <= labels
     assert "3D fiber, the fork's bond (VV exact), N=10, on the chain's VV exact" in labels

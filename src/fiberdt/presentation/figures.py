@@ -31,6 +31,7 @@ from ..study.alphas import FIT_NAMES, alpha_row, alpha_value, identified
 from ..study.atomic import atomic_path
 from ..study.counts import count_name
 from ..study.design import reference_level
+from ..study.labels import LIGGGHTS_BOND_LABELS
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
 from .tables import tex_number
 
@@ -628,6 +629,14 @@ def _damped(frame: pd.DataFrame) -> pd.DataFrame:
     return frame[frame.beta > 0]
 
 
+def _bond_phrase(liggghts: pd.DataFrame) -> str:
+    """ ", composite bond": the bond a LIGGGHTS DOE ran (its ``bond``
+    column), for a panel's title; empty without one (the legend entries
+    did not say which bond the points are)."""
+    bonds = set(liggghts.bond) if "bond" in liggghts else set()
+    return f", {LIGGGHTS_BOND_LABELS[bonds.pop()]}" if len(bonds) == 1 else ""
+
+
 #: A drawn step series within this of another at every shared level lies on it.
 ON_CURVE_TOLERANCE = 1e-3
 
@@ -711,7 +720,7 @@ def dt_vs_beta(
                     **{**MODEL_STYLE["composite"], "label": f"{MODEL_STYLE['composite']['label']} (VV exact), N={n}"},
                 )
         _references(right, references.iloc[0] if references is not None else data.iloc[0], None, hertz_velocity)
-        right.set_title(f"LIGGGHTS bisection, N = {liggghts_particles} per fiber", fontsize=7)
+        right.set_title(f"LIGGGHTS bisection{_bond_phrase(liggghts)}, N = {liggghts_particles} per fiber", fontsize=7)
     for a in axes:
         a.set_yscale("log")
         a.set_xlabel(r"bond damping coefficient $\beta$ (-)")
@@ -744,7 +753,7 @@ def dt_vs_youngs_modulus(
     if panels == 2:
         data = liggghts[liggghts.beta == _nearest(liggghts.beta, beta)]
         _liggghts_points(axes[1], data, "youngs_modulus", scale=1e-9)
-        axes[1].set_title("LIGGGHTS bisection", fontsize=7)
+        axes[1].set_title(f"LIGGGHTS bisection{_bond_phrase(liggghts)}", fontsize=7)
         if references is None:
             references = data.sort_values("youngs_modulus").drop_duplicates("youngs_modulus")
     for ax in axes:
