@@ -97,7 +97,7 @@ DODGE_SPAN = 16.0
 #: The share of the gap between levels that dodged series spread over on a
 #: linear axis (:func:`_dodged`'s ``spacing``): neighbouring levels' groups
 #: stay apart.
-DODGE_SHARE = 0.6
+DODGE_SHARE = 0.9
 COLUMN_WIDTH = 3.4  # inches, one column of a two-column paper
 RC = {
     "font.size": 8,
