@@ -621,6 +621,11 @@ def test_the_nearest_published_value_is_named_with_its_convention():
     # the reconciliation compares at the published value's N only (a sweep's N = 3 lies nearer): say so
     assert "at the published value's $N = 11$" in sentence
     assert nearest_to_published(table, "eigen") == ""  # no stray "n/a." after the sentence that says why
+    # the reconciliation holds linearised alphas: the sentence says so (a nonlinear fit lay nearer)
+    assert sentence.startswith("Of this pipeline's linearised alphas")
+    # alphas that print alike are named together (the axial chain and the fork's 3D fiber tie at 2.7639)
+    tie = table.assign(alpha_axial=[3.9, 2.763924], alpha_fiber3d_fork=[np.nan, 2.7639241], alpha_fiber3d_guo=np.nan)
+    assert "is the axial chain and the 3D fiber with the fork's bond with the effective" in nearest_to_published(tie, "liggghts")
 
 
 def test_the_3d_alpha_table_prints_each_fit_once():
@@ -1041,9 +1046,14 @@ def test_costs_give_one_figure_per_method_with_its_clock():
         printed = f"{costs[costs.method == method].seconds_per_point.iloc[0]:.3g}"
         assert macros[macro] == printed and printed in tex
     assert macros["CostModal"] == "0.0025" and macros["CostLiggghts"] == "0.98"
+    # one ranking per clock: CPU and wall times ranked in one list compared what differs
     ranking = macros["CostRanking"]
-    first = [ranking.index(f"LIGGGHTS, {name} ") for name in ("blind start", "bracketed start")]
-    assert ranking == cost_ranking(costs) and first[0] < ranking.index("dense solver") < first[1]
+    assert ranking == cost_ranking(costs)
+    cpu, wall = ranking.split(". By wall time: ")
+    assert cpu.startswith("by CPU time: ") and cpu.index("dense solver") < cpu.index("modal solver")
+    assert "LIGGGHTS" not in cpu and "solver" not in wall
+    assert wall.index("LIGGGHTS, blind start") < wall.index("LIGGGHTS, bracketed start ")
+    assert macros["CostSampleN"] == "100"  # the chain the solver sample times (the text says so)
 
 
 def test_the_fork_verdict_says_where_it_is_unsafe():
@@ -1318,6 +1328,9 @@ def test_the_decks_table_is_its_rows_under_both_bonds():
     assert len(body) == 1
     cells = [c.strip() for c in body[0].removesuffix("\\\\").split("&")]
     assert cells[1:3] == ["54", "one clamped"] and cells[5:] == ["0.907", "axial", "1.408", "bending"]
+    # a deck on support rods is judged free (the rods push only): the table says so (it printed "supported")
+    supported = fork_examples_table(decks.assign(ends="supported"))
+    assert "free (rods left out)" in supported and "& supported &" not in supported
 
 
 def test_each_candidate_convention_is_read_with_its_fits_r2(repo):
@@ -1337,13 +1350,20 @@ def test_each_candidate_convention_is_read_with_its_fits_r2(repo):
         )
     alpha = pd.concat(rows, ignore_index=True)
     compared = reconciliation(published, alpha, ["effective"], ["oblique"], liggghts_methods=("liggghts", "liggghts_fork"))
-    data = PaperData(study=study, alpha=alpha, published=published, reconciliation=compared)
+    # the undamped points are why a convention's fits are weak: the text says so from the DOE
+    undamped = pd.DataFrame({"beta": [0.0, 0.0, 50.0], "damping_mass": "effective", "dt_crit": [1.4, 1.38, 0.01]})
+    undamped = undamped.assign(dt_guo=1.0, dt_sqrt_me_k=1.0 / np.sqrt(2.0))
+    data = PaperData(study=study, alpha=alpha, published=published, reconciliation=compared, bond_does={"composite": undamped})
     text = candidate_conventions_sentence(data)
     first, second = text.split(": ", 1)[1].split("; ")
     assert first.startswith("effective mass against $\\sqrt{M_e/K}$ (its getMinDt, dashpots with Me)")
     assert "the fork's 3D fiber 2.2000" in first and "$R^2$ 0.998 beside the published 0.999" in first and "weak" not in first
     assert second.startswith("effective mass against $\\Delta t_{\\mathrm{Guo}}$ (its example decks' step")
     assert "the fork's 3D fiber 3.1000" in second and "$R^2$ 0.910 beside the published 0.999, a weak candidate" in second
+    assert second.endswith(
+        ": at $\\beta = 0$ the measured step is 1.38--1.40 times $\\Delta t_{\\mathrm{Guo}}$, where the formula gives 1, "
+        "and the design, as the study's, holds $\\beta = 0$"
+    )
     assert "nearest" not in text  # the nearest values are the next sentence's, each with its convention
     # the nearest of all lay in the weak candidate and read as the answer: each candidate's nearest, weak said
     nearest = nearest_to_published(compared, "liggghts", weak_candidates(data))

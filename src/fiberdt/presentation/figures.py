@@ -630,9 +630,9 @@ def _damped(frame: pd.DataFrame) -> pd.DataFrame:
 
 
 def _bond_phrase(liggghts: pd.DataFrame) -> str:
-    """ ", composite bond": the bond a LIGGGHTS DOE ran (its ``bond``
-    column), for a panel's title; empty without one (the legend entries
-    did not say which bond the points are)."""
+    """The bond a LIGGGHTS DOE ran (its ``bond`` column) as a title's
+    phrase, such as ", composite bond"; empty without one (the legend
+    entries did not say which bond the points are)."""
     bonds = set(liggghts.bond) if "bond" in liggghts else set()
     return f", {LIGGGHTS_BOND_LABELS[bonds.pop()]}" if len(bonds) == 1 else ""
 

@@ -545,6 +545,13 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
             _macro("UndampedByVelocity", undamped_by_velocity(undamped)),
             _macro("MeasuredOffPredictedAll", within_percent(damped.dt_crit / damped.dt_predicted)),
         ]
+        # every damping convention's damped points: the abstract's "within 0.63 %" was the full mass's,
+        # and one effective-mass point measured 0.9975 of the prediction
+        every = data.liggghts[data.liggghts.beta > 0]
+        lines += [
+            _macro("MeasuredOverPredictedEveryMass", value_range(every.dt_crit / every.dt_predicted, "{:.4f}")),
+            _macro("MeasuredOffPredictedEveryMass", within_percent(every.dt_crit / every.dt_predicted)),
+        ]
     else:
         lines += [
             _macro(m, NOT_COMPUTED)
@@ -552,6 +559,8 @@ def _liggghts_macros(data: PaperData, dm: str) -> list[str]:
                 "LiggghtsRuns",
                 "UndampedByVelocity",
                 "MeasuredOffPredictedAll",
+                "MeasuredOverPredictedEveryMass",
+                "MeasuredOffPredictedEveryMass",
             )
         ]
     lines += [
@@ -747,7 +756,16 @@ def _nearest_alpha(rows: pd.DataFrame):
                 gap = float(row[column]) / float(row.published_alpha) - 1.0
                 if best is None or abs(gap) < abs(best[0]):
                     best = (gap, label, float(row[column]), row)
-    return best
+    if best is None:
+        return None
+    gap, _, value, row = best
+    # every alpha of that row that prints alike is named (the axial chain and the fork's 3D fiber tie)
+    tied = [
+        label
+        for column, label in RECONCILED_LABELS.items()
+        if column in row and pd.notna(row[column]) and f"{row[column]:.4f}" == f"{value:.4f}"
+    ]
+    return gap, _list(tied, "{}"), value, row
 
 
 def nearest_to_published(reconciliation: pd.DataFrame, method: str, weak=frozenset()) -> str:
@@ -770,7 +788,7 @@ def nearest_to_published(reconciliation: pd.DataFrame, method: str, weak=frozens
         return ", a weak candidate convention" if (r.damping_mass, r.reference_step) in weak else ""
 
     text = (
-        f"Of this pipeline's alphas at the published value's $N = {particle_count_label(row.n_particles)}$ (models and "
+        f"Of this pipeline's linearised alphas at the published value's $N = {particle_count_label(row.n_particles)}$ (models and "
         "measurements, every convention) the nearest to the published "
         f"{float(row.published_alpha):g} is {label} with the "
         f"{row.damping_mass} damping mass against {REFERENCE_LABELS[row.reference_step]}, {value:.4f} "
@@ -848,6 +866,33 @@ def _liggghts_fits(data: PaperData, damping_mass: str, reference_step: str, n: i
     ]
 
 
+#: The DOE column of each reference step.
+REFERENCE_COLUMNS = {"dt_guo": "dt_guo", "sqrt_me_k": "dt_sqrt_me_k"}
+
+
+def _undamped_misfit(data: PaperData, damping_mass: str, reference_step: str) -> str:
+    """Why a convention's fits are weak, where the undamped points say it:
+    at beta = 0 the measured step over the reference (every LIGGGHTS bond
+    and geometry), which the formula sets to 1, and whether the study's
+    design holds beta = 0 (the slides' does: 0 to 200). A referee read the
+    low R^2 as the reference's fault, not the data's: it is both, and the
+    published fit had those points."""
+    column = REFERENCE_COLUMNS[reference_step]
+    ratios = []
+    for doe in data.bond_does.values():
+        undamped = doe[(doe.beta == 0) & (doe.damping_mass == damping_mass)] if column in doe else doe.iloc[:0]
+        if len(undamped):
+            ratios.append(undamped.dt_crit / undamped[column])
+    betas = list(data.study.betas)
+    if not ratios or not betas or min(betas) > 0:
+        return ""
+    measured = value_range(pd.concat(ratios), "{:.2f}")
+    return (
+        f": at $\\beta = 0$ the measured step is {measured} times {REFERENCE_LABELS[reference_step]}, where the formula gives 1, "
+        "and the design, as the study's, holds $\\beta = 0$"
+    )
+
+
 def weak_candidates(data: PaperData) -> frozenset:
     """The ``(damping_mass, reference_step)`` of the published LIGGGHTS
     value's candidate conventions whose LIGGGHTS fits all reach a centered
@@ -886,9 +931,9 @@ def candidate_conventions_sentence(data: PaperData) -> str:
         text += f"the fork's 3D fiber {_alpha_fmt(fork)}"
         if len(fits):
             r2 = fits.adj_r2_centered.astype(float)
-            text += f", the LIGGGHTS fits' centered adjusted $R^2$ {value_range(r2, '{:.3f}')} beside the published {row.adj_r2:g}" + (
-                ", a weak candidate" if (row.damping_mass, row.reference_step) in weak else ""
-            )
+            text += f", the LIGGGHTS fits' centered adjusted $R^2$ {value_range(r2, '{:.3f}')} beside the published {row.adj_r2:g}"
+            if (row.damping_mass, row.reference_step) in weak:
+                text += ", a weak candidate" + _undamped_misfit(data, row.damping_mass, row.reference_step)
         parts.append(text)
     count = {2: "two", 3: "three", 4: "four"}.get(len(parts), str(len(parts)))
     lead = "Its candidate convention" if len(parts) == 1 else f"Its {count} candidate conventions"
@@ -1191,6 +1236,10 @@ def fork_examples_sentence(table: pd.DataFrame) -> str:
     return parts[0] + "; " + "; ".join(parts[1:]) + "."
 
 
+#: How Table 7 prints a deck's ends: as the linear model holds them.
+ENDS_AS_MODELLED = {"clamped_one": "one clamped", "clamped_both": "both clamped", "supported": "free (rods left out)"}
+
+
 def fork_examples_table(table: pd.DataFrame) -> str:
     """``fork_examples.tex``: each judged deck's step against the exact one."""
     judged = table[table.status == "judged"]
@@ -1198,7 +1247,8 @@ def fork_examples_table(table: pd.DataFrame) -> str:
         {
             "deck": judged.example.map(deck_name),
             "N": judged.n_particles.astype(int),
-            "ends": judged.ends.map({"clamped_one": "one clamped", "clamped_both": "both clamped"}).fillna(judged.ends),
+            # as modelled: a deck's support rods push only and are left out (it read "supported", judged free)
+            "ends": judged.ends.map(ENDS_AS_MODELLED).fillna(judged.ends),
             "beta": judged.beta,
             "dt (s)": judged.dt_script,
             # the exact steps are dt over these ratios, and a ratio above 1 is
@@ -1232,12 +1282,18 @@ def _cost(costs: pd.DataFrame | None, method: str, column: str = "seconds_per_po
 
 def cost_ranking(costs: pd.DataFrame) -> str:
     """The methods by cost per point, most expensive first, each with its
-    figure and clock as the table prints them."""
-    order = costs.sort_values("seconds_per_point", ascending=False)
-    return "; ".join(
-        f"{_tex_escape(row.method)} {COST_FORMATS['seconds_per_point'].format(row.seconds_per_point)}\\,s ({row.clock})"
-        for row in order.itertuples()
-    )
+    figure as the table prints it: one ranking per clock (CPU and wall
+    times ranked in one list compared what differs, the fork's blind
+    LIGGGHTS runs' 0.78 s of wall time with 0.19 s of CPU)."""
+    parts = []
+    for clock, rows in costs.groupby("clock", sort=True):
+        order = rows.sort_values("seconds_per_point", ascending=False)
+        ranked = "; ".join(
+            f"{_tex_escape(row.method)} {COST_FORMATS['seconds_per_point'].format(row.seconds_per_point)}\\,s" for row in order.itertuples()
+        )
+        parts.append(f"by {clock} time: {ranked}")
+    # "Per point \\CostRanking.": the first ranking continues the sentence, each next one starts its own
+    return ". ".join([parts[0], *(part[0].upper() + part[1:] for part in parts[1:])]) if parts else NOT_COMPUTED
 
 
 def _cost_macros(costs: pd.DataFrame | None) -> list[str]:
@@ -1248,6 +1304,10 @@ def _cost_macros(costs: pd.DataFrame | None) -> list[str]:
         if method.startswith("LIGGGHTS"):
             lines.append(_macro(f"{macro}Runs", _fmt(_cost(costs, method, "runs_per_point"), COST_FORMATS["runs_per_point"])))
     lines.append(_macro("CostRanking", cost_ranking(costs) if _present(costs) else NOT_COMPUTED))
+    # the fibre the in-process solver sample times (its per-point cost is extrapolated from it)
+    sample = costs[costs.method == COST_MACROS["CostModal"]] if _present(costs) else pd.DataFrame()
+    found = re.search(r"chain N = (\d+)", str(sample.detail.iloc[0])) if len(sample) else None
+    lines.append(_macro("CostSampleN", found.group(1) if found else NOT_COMPUTED))
     return lines
 
 
