@@ -493,6 +493,10 @@ def test_the_euler_chain_stays_visible_where_it_coincides_with_vv_exact():
     fig.canvas.draw()
     points = [c.lines[0] for c in fig.axes[0].containers if c.get_label().startswith("LIGGGHTS")]  # errorbars' data lines
     assert len(points) == 3 and all(np.asarray(p.get_xdata(), dtype=float).tolist() == [11.0] for p in points)
+    # each entry names the bond its alphas are (the "liggghts" method's: the composite bond)
+    assert sorted(c.get_label() for c in fig.axes[0].containers if c.get_label().startswith("LIGGGHTS")) == [
+        f"LIGGGHTS {g}, composite bond" for g in ("crosswise", "head-on", "oblique")
+    ]
     centres = np.array([p.get_transform().transform(np.column_stack([p.get_xdata(), p.get_ydata()]).astype(float))[0] for p in points])
     apart = np.diff(np.sort(centres[:, 0])) * 72 / fig.dpi
     assert (apart >= figures.ALPHA_MARKER - 1e-6).all(), apart

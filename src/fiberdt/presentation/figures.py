@@ -32,6 +32,7 @@ from ..study.atomic import atomic_path
 from ..study.counts import count_name
 from ..study.design import reference_level
 from ..study.labels import LIGGGHTS_BOND_LABELS
+from ..study.plan import LIGGGHTS_METHOD_BONDS
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
 from .tables import tex_number
 
@@ -834,7 +835,8 @@ def alpha_vs_particles(
             capsize=2,
             zorder=4.0,
             transform=_dodged(ax, k, len(geometries), step=ALPHA_MARKER),
-            label=f"LIGGGHTS {style['label']}",
+            # the bond of the "liggghts" method (the other bonds' methods are not drawn)
+            label=f"LIGGGHTS {style['label']}, {LIGGGHTS_BOND_LABELS[LIGGGHTS_METHOD_BONDS['liggghts']]}",
         )
         _within_limits(ax, rows.n_particles, rows.alpha)
     if published is not None and len(published):
