@@ -1046,6 +1046,8 @@ def test_costs_give_one_figure_per_method_with_its_clock():
         ("CostModal", "eigen, modal solver"),
         ("CostDense", "eigen, dense solver"),
         ("CostLiggghts", "LIGGGHTS, bracketed start"),
+        # the blind start's own points, bracketed: the like-for-like figure the text sets beside the blind start's
+        ("CostLiggghtsSample", "LIGGGHTS, bracketed start, blind-sample points"),
     ):
         printed = f"{costs[costs.method == method].seconds_per_point.iloc[0]:.3g}"
         assert macros[macro] == printed and printed in tex
@@ -1366,7 +1368,7 @@ def test_each_candidate_convention_is_read_with_its_fits_r2(repo):
     assert "the fork's 3D fiber 3.1000" in second and "$R^2$ 0.910 beside the published 0.999, a weak candidate" in second
     assert second.endswith(
         ": at $\\beta = 0$ the measured step is 1.38--1.40 times $\\Delta t_{\\mathrm{Guo}}$, where the formula gives 1, "
-        "and the design, as the study's, holds $\\beta = 0$"
+        "so the published $R^2$ rules it out if the study's fit held its undamped points, as this design's does"
     )
     assert "nearest" not in text  # the nearest values are the next sentence's, each with its convention
     # the nearest of all lay in the weak candidate and read as the answer: each candidate's nearest, weak said
@@ -1440,6 +1442,10 @@ def test_the_euler_conclusion_follows_each_bond_models_tables():
     assert text.startswith("On the 3D fibers of Guo's bond at $N = 500$ damped Euler's step is 1.0003 times exact Verlet's")
     assert "with the fork's bond Euler's step falls to 0.02 times Verlet's at $N = 500$ (bending binds it at 1 of 2 damped points" in text
     assert euler_conclusion({("guo", "vv", 500): vv}, 500) == ""
+    assert text.endswith("damped points, its long waves hardly damped).")  # no convention in the tables: none said
+    # the tables' one damping convention is named (the fork's ratio is 0.0233 with full mass, 0.0117 with effective)
+    full = {key: frame.assign(damping_mass="full") for key, frame in tables.items()}
+    assert euler_conclusion(full, 500).endswith("its long waves hardly damped) (damping mass full).")
 
 
 def test_the_undamped_liggghts_steps_are_given_per_impact_velocity():

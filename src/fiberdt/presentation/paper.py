@@ -455,7 +455,9 @@ def euler_conclusion(fiber3d: Mapping[tuple[str, str, int], pd.DataFrame], n: in
             f"{value_range([low, high], '{:.4f}')} times exact Verlet's at every $\\beta > 0$"
         )
     parts += differ
-    return "; ".join(parts) + "."
+    # the tables' one damping convention: the ratios differ in the other (fork: 0.0117 with effective mass)
+    masses = {str(m) for frame in fiber3d.values() if _present(frame) and "damping_mass" in frame for m in frame.damping_mass.unique()}
+    return "; ".join(parts) + (f" (damping mass {masses.pop()})" if len(masses) == 1 else "") + "."
 
 
 def _fiber3d_model_macros(doe: pd.DataFrame | None, sweep: pd.DataFrame | None, macro: str) -> list[str]:
@@ -873,10 +875,10 @@ REFERENCE_COLUMNS = {"dt_guo": "dt_guo", "sqrt_me_k": "dt_sqrt_me_k"}
 def _undamped_misfit(data: PaperData, damping_mass: str, reference_step: str) -> str:
     """Why a convention's fits are weak, where the undamped points say it:
     at beta = 0 the measured step over the reference (every LIGGGHTS bond
-    and geometry), which the formula sets to 1, and whether the study's
-    design holds beta = 0 (the slides' does: 0 to 200). A referee read the
-    low R^2 as the reference's fault, not the data's: it is both, and the
-    published fit had those points."""
+    and geometry), which the formula sets to 1, and whether this
+    design holds beta = 0. A referee read the low R^2 as the reference's
+    fault, not the data's: it is the undamped points', and whether the
+    published fit held them the slides do not record."""
     column = REFERENCE_COLUMNS[reference_step]
     ratios = []
     for doe in data.bond_does.values():
@@ -889,7 +891,7 @@ def _undamped_misfit(data: PaperData, damping_mass: str, reference_step: str) ->
     measured = value_range(pd.concat(ratios), "{:.2f}")
     return (
         f": at $\\beta = 0$ the measured step is {measured} times {REFERENCE_LABELS[reference_step]}, where the formula gives 1, "
-        "and the design, as the study's, holds $\\beta = 0$"
+        "so the published $R^2$ rules it out if the study's fit held its undamped points, as this design's does"
     )
 
 
@@ -1269,6 +1271,8 @@ COST_MACROS = {
     "CostDense": "eigen, dense solver",
     "CostLiggghts": "LIGGGHTS, bracketed start",
     "CostBlind": "LIGGGHTS, blind start",
+    # the blind start's points bracketed: the like-for-like figure beside the blind start's
+    "CostLiggghtsSample": "LIGGGHTS, bracketed start, blind-sample points",
 }
 
 
