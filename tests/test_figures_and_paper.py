@@ -1049,8 +1049,12 @@ def test_costs_give_one_figure_per_method_with_its_clock():
         # the blind start's own points, bracketed: the like-for-like figure the text sets beside the blind start's
         ("CostLiggghtsSample", "LIGGGHTS, bracketed start, blind-sample points"),
     ):
-        printed = f"{costs[costs.method == method].seconds_per_point.iloc[0]:.3g}"
+        printed = tex_number(costs[costs.method == method].seconds_per_point.iloc[0], 3)
         assert macros[macro] == printed and printed in tex
+    # the text prints a cost as the table does: "0.17 s" stood beside the table's 0.170
+    from fiberdt.presentation.tables import cost_seconds
+
+    assert cost_seconds(0.17004) == "0.170" and cost_seconds(0.98) == "0.98"
     assert macros["CostModal"] == "0.0025" and macros["CostLiggghts"] == "0.98"
     # one ranking per clock: CPU and wall times ranked in one list compared what differs
     ranking = macros["CostRanking"]

@@ -27,7 +27,7 @@ from ..study.method_costs import COST_FORMATS
 from ..study.plan import Study, liggghts_method
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
 from ..study.velocity_effect import velocity_effect
-from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, tex_number, to_latex
+from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, cost_seconds, tex_number, to_latex
 
 SCHEME_MACRO = {"euler": "Euler", "vv_paper": "VVpaper", "vv": "VV"}
 GEOMETRY_MACRO = {"head_on": "HeadOn", "crosswise": "Crosswise", "oblique": "Oblique"}
@@ -1292,9 +1292,7 @@ def cost_ranking(costs: pd.DataFrame) -> str:
     parts = []
     for clock, rows in costs.groupby("clock", sort=True):
         order = rows.sort_values("seconds_per_point", ascending=False)
-        ranked = "; ".join(
-            f"{_tex_escape(row.method)} {COST_FORMATS['seconds_per_point'].format(row.seconds_per_point)}\\,s" for row in order.itertuples()
-        )
+        ranked = "; ".join(f"{_tex_escape(row.method)} {cost_seconds(row.seconds_per_point)}\\,s" for row in order.itertuples())
         parts.append(f"by {clock} time: {ranked}")
     # "Per point \\CostRanking.": the first ranking continues the sentence, each next one starts its own
     return ". ".join([parts[0], *(part[0].upper() + part[1:] for part in parts[1:])]) if parts else NOT_COMPUTED
@@ -1302,9 +1300,9 @@ def cost_ranking(costs: pd.DataFrame) -> str:
 
 def _cost_macros(costs: pd.DataFrame | None) -> list[str]:
     lines = []
-    fmt = COST_FORMATS["seconds_per_point"]
     for macro, method in COST_MACROS.items():
-        lines.append(_macro(macro, _fmt(_cost(costs, method), fmt)))
+        value = _cost(costs, method)
+        lines.append(_macro(macro, cost_seconds(value) if value is not None and math.isfinite(value) else NOT_COMPUTED))
         if method.startswith("LIGGGHTS"):
             lines.append(_macro(f"{macro}Runs", _fmt(_cost(costs, method, "runs_per_point"), COST_FORMATS["runs_per_point"])))
     lines.append(_macro("CostRanking", cost_ranking(costs) if _present(costs) else NOT_COMPUTED))

@@ -125,6 +125,12 @@ def _tex_exponent(match: re.Match) -> str:
     return tex_number(float(match.group(0)), len(match.group(1).replace(".", "")))
 
 
+def cost_seconds(value: float) -> str:
+    """A cost in seconds as the cost table and the text print it: three
+    digits, the zeros rounding made kept (0.170, not 0.17 beside the table's 0.170)."""
+    return tex_number(value, 3)
+
+
 def costs_table(costs: pd.DataFrame) -> str:
     """The method costs as LaTeX: the paper's ``costs.tex`` and the
     ``method_costs`` rule's ``method_costs.tex`` (one rendering for both)."""
@@ -132,7 +138,7 @@ def costs_table(costs: pd.DataFrame) -> str:
     shown = costs.copy()
     # seconds to three digits with a LaTeX exponent where %g gives one (3.8e+03 printed as such)
     for column in ("seconds_per_point", "seconds_total"):
-        shown[column] = [value if not math.isfinite(value) else TexMath(tex_number(value, 3)) for value in costs[column]]
+        shown[column] = [value if not math.isfinite(value) else TexMath(cost_seconds(value)) for value in costs[column]]
     # and the numbers in the prose of the detail column ("first guess 2e-06 s")
     shown["detail"] = [TexMath(_ASCII_EXPONENT.sub(_tex_exponent, _tex_escape(text))) for text in costs.detail]
     formats = {names[column]: fmt for column, fmt in COST_FORMATS.items() if column not in ("seconds_per_point", "seconds_total")}
