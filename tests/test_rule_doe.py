@@ -109,7 +109,11 @@ def test_the_figure_draws_the_tables_rows_and_hides_no_rule():
     for ax, model in zip(panels, ("guo", "composite"), strict=True):
         lines = {line.get_label(): line for line in ax.get_lines()}
         # rules drawn alike share one entry: "A = B = ..." (the one without a step stays apart)
-        named = {name: line for label, line in lines.items() for name in label.removesuffix(" (no step)").split(" = ")}
+        # (a long entry breaks its lines at the "=": all rules on one curve ran past the figure's edges)
+        named = {
+            name: line for label, line in lines.items() for name in label.removesuffix(" (no step)").replace("\n= ", " = ").split(" = ")
+        }
+        assert all(len(row) <= figures.LABEL_LINE + 2 for label in lines for row in label.splitlines())
         assert lines[RULES["mercury"].label + " (no step)"] is named[RULES["mercury"].label]
         assert len([label for label in lines if not label.startswith("_") and label != "exact step"]) == 2
         for rule in RULES:

@@ -1273,6 +1273,23 @@ def _coinciding(rows: pd.DataFrame, names: list[str]) -> list[list[str]]:
     return [members for _, _, members in groups]
 
 
+#: The longest line (characters) of a legend entry that names several series.
+LABEL_LINE = 48
+
+
+def _joined_label(labels: list[str]) -> str:
+    """One legend entry for series drawn as one ("a = b = c"), broken into
+    lines of at most :data:`LABEL_LINE` characters at the "=": with every
+    rule on one curve a single line ran past both edges of the figure."""
+    lines = [labels[0]]
+    for label in labels[1:]:
+        if len(lines[-1]) + 3 + len(label) <= LABEL_LINE:
+            lines[-1] += " = " + label
+        else:
+            lines.append("= " + label)
+    return "\n".join(lines)
+
+
 @_rc
 def time_step_rules(curves: pd.DataFrame) -> plt.Figure:
     """Each time-step rule's step over the exact one against beta, the worst
@@ -1301,7 +1318,7 @@ def time_step_rules(curves: pd.DataFrame) -> plt.Figure:
             for k, names in enumerate(groups):
                 series = rows[rows.rule == names[0]].sort_values("beta")
                 style = rule_style(names[0])
-                label = " = ".join(rule_style(name)["label"] for name in names)
+                label = _joined_label([rule_style(name)["label"] for name in names])
                 style.pop("label")
                 if not series.worst_ratio.notna().any():
                     label += " (no step)"
@@ -1318,7 +1335,7 @@ def time_step_rules(curves: pd.DataFrame) -> plt.Figure:
         bottom.set_ylim(0.0, RULES_ZOOM)
         bottom.axhspan(1.0, RULES_ZOOM, color="#fbe3e3", zorder=0.5)
         bottom.set_xlabel(r"bond damping coefficient $\beta$ (-)")
-    grid[0, 0].set_ylabel("rule's step / exact step, worst over E and N (-)")
+    grid[0, 0].set_ylabel("rule's step / exact step\nworst over E and N (-)")
     grid[1, 0].set_ylabel(f"the same, 0 to {RULES_ZOOM:g}\n(shaded: unstable)")
     _legend_below(fig, grid[0], ncol=2)
     return fig
