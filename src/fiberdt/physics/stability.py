@@ -293,10 +293,12 @@ def _rigid_complement(stiffness: np.ndarray, damping: np.ndarray) -> np.ndarray:
     eigenvectors plus the part of that subspace that is not rigid: one
     symmetric eigensolve instead of the SVD of the stacked 2n x n matrix
     (a tenth of the time at n = 500, the 3D Euler DOE's halves)."""
+    if not stiffness.size:
+        return np.zeros((stiffness.shape[0], 0))
     values, vectors = np.linalg.eigh(stiffness)
     # |B|_2 <= sqrt(|B|_1 |B|_inf): a bound of B's largest singular value without its SVD
-    bound = math.sqrt(float(np.abs(damping).sum(axis=0).max()) * float(np.abs(damping).sum(axis=1).max())) if values.size else 0.0
-    scale = max(float(np.abs(values).max()), bound) if values.size else 0.0
+    bound = math.sqrt(float(np.abs(damping).sum(axis=0).max()) * float(np.abs(damping).sum(axis=1).max()))
+    scale = max(float(np.abs(values).max()), bound)
     if scale == 0.0:
         return np.zeros((stiffness.shape[0], 0))
     soft = np.abs(values) <= RIGID_TOLERANCE * scale

@@ -34,6 +34,7 @@ from ..study.design import reference_level
 from ..study.labels import LIGGGHTS_BOND_LABELS
 from ..study.plan import LIGGGHTS_METHOD_BONDS
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
+from ..study.velocity_effect import DIFFERENCE_FORMATS, largest_differences
 from .tables import tex_number
 
 #: Marker shapes of series that may coincide, in drawing order.
@@ -144,9 +145,9 @@ def _legend_below(fig: plt.Figure, axes, ncol: int = 2) -> None:
                 labels.append(label)
     # as many columns as fit the figure's width (a long entry pushed Fig. 1's
     # three columns past both edges, and the saved figure cut them)
+    if not handles:
+        return
     for columns in range(ncol, 0, -1):
-        if not handles:
-            return
         legend = fig.legend(handles, labels, loc="outside lower center", ncol=columns, frameon=False)
         if columns == 1 or legend.get_window_extent(fig.canvas.get_renderer()).width <= fig.bbox.width:
             return
@@ -929,12 +930,11 @@ def velocity_effect(effect: pd.DataFrame) -> plt.Figure:
         _marker(ax, rows.beta + offset, rows.percent_difference, {**style, "size": 3.0}, style["label"], alpha=0.8)
     if len(data):
         pairs = ", ".join(f"{b:g} vs {a:g} m/s" for a, b in sorted(set(zip(data.velocity_ref, data.velocity, strict=True))))
-        damped = data[data.beta > 0].percent_difference.abs()
-        undamped = data[data.beta == 0].percent_difference.abs()
-        # the digits of the text's VelocityMaxDamped and VelocityMaxUndamped (10.5, not 11)
-        text = f"$\\beta$ > 0: max |diff| {damped.max():.2g}%" if len(damped) else ""
-        if len(undamped):
-            text += f"\n$\\beta$ = 0: max |diff| {undamped.max():.3g}%"
+        # the numbers and digits of the text's VelocityMaxDamped and VelocityMaxUndamped (10.5, not 11)
+        (damped, undamped), (damped_fmt, undamped_fmt) = largest_differences(data), DIFFERENCE_FORMATS
+        text = f"$\\beta$ > 0: max |diff| {damped_fmt.format(damped)}%" if damped is not None else ""
+        if undamped is not None:
+            text += f"\n$\\beta$ = 0: max |diff| {undamped_fmt.format(undamped)}%"
         ax.text(
             0.97,
             0.95,

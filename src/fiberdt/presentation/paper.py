@@ -26,7 +26,7 @@ from ..study.labels import LIGGGHTS_BOND_LABELS
 from ..study.method_costs import COST_FORMATS
 from ..study.plan import Study, liggghts_method
 from ..study.scaling import exponent_phrase, youngs_modulus_exponents
-from ..study.velocity_effect import velocity_effect
+from ..study.velocity_effect import DIFFERENCE_FORMATS, largest_differences, velocity_effect
 from .tables import ALPHA_FORMATS, TexMath, _tex_escape, alpha_cells, cost_seconds, tex_number, to_latex
 
 SCHEME_MACRO = {"euler": "Euler", "vv_paper": "VVpaper", "vv": "VV"}
@@ -514,11 +514,8 @@ ENERGY_CRITERION_TEXT = {
 
 def velocity_spread(effect: pd.DataFrame) -> tuple[str, str]:
     """The largest step difference between impact velocities (%, a velocity
-    effect table) at beta > 0 and at beta = 0, as printed."""
-    values = effect.dropna(subset=["percent_difference"])
-    damped = values[values.beta > 0].percent_difference.abs()
-    undamped = values[values.beta == 0].percent_difference.abs()
-    return _fmt(float(damped.max()) if len(damped) else None, "{:.2g}"), _fmt(float(undamped.max()) if len(undamped) else None, "{:.3g}")
+    effect table) at beta > 0 and at beta = 0, as printed (as Fig. 6's box prints them)."""
+    return tuple(_fmt(value, fmt) for value, fmt in zip(largest_differences(effect), DIFFERENCE_FORMATS, strict=True))
 
 
 def _liggghts_macros(data: PaperData, dm: str) -> list[str]:

@@ -28,3 +28,16 @@ def velocity_effect(doe: pd.DataFrame) -> pd.DataFrame:
                 }
             )
     return pd.DataFrame(rows, columns=[*keys, "velocity_ref", "velocity", "dt_ref", "dt", "percent_difference"])
+
+
+#: How the largest differences print, damped and undamped (the figure's box and the paper's macros).
+DIFFERENCE_FORMATS = ("{:.2g}", "{:.3g}")
+
+
+def largest_differences(effect: pd.DataFrame) -> tuple[float | None, float | None]:
+    """The largest |percent difference| of a :func:`velocity_effect` table at
+    beta > 0 and at beta = 0 (None where it has no such row)."""
+    values = effect.dropna(subset=["percent_difference"])
+    damped = values[values.beta > 0].percent_difference.abs()
+    undamped = values[values.beta == 0].percent_difference.abs()
+    return (float(damped.max()) if len(damped) else None, float(undamped.max()) if len(undamped) else None)
