@@ -15,7 +15,7 @@ from dataclasses import replace
 import pytest
 
 from fiberdt.liggghts.bisection import RunResult
-from fiberdt.liggghts.deck import Case
+from fiberdt.liggghts.deck import BONDS, Case
 from fiberdt.liggghts.experiments import Experiment, excited_families
 from fiberdt.liggghts.worker import check_steps
 from fiberdt.physics.amplification import packaged_maps
@@ -143,6 +143,25 @@ def test_check_schedule_grows_in_whole_chunks_up_to_its_cap():
     assert check_steps(105, 20, 1.0, 1000) == [20, 40, 60, 80, 100, 105]
     with pytest.raises(ValueError, match="growth >= 1"):
         check_steps(100, 20, 0.5)
+
+
+@pytest.mark.parametrize("bond", BONDS)
+@pytest.mark.parametrize("geometry", ["head_on", "crosswise"])
+@pytest.mark.parametrize("beta", [0.5, 14.3, 200.0])
+def test_every_excited_mode_decays_below_the_predicted_step(maps, bond, geometry, beta):
+    """What the run lengths rely on: for a damped fiber of every bond, the
+    predicted step is where the least stable excited mode stops decaying,
+    so every step below it decays (the spectral radius of the dense
+    amplification matrices, the oracle, below 1 at every step tried)."""
+    setup = replace(FiberSetup(), bond=bond)
+    fiber = setup.fiber(GLASS, 3e9, beta, "effective")
+    case = Case.of(setup, fiber, 1.0, geometry)
+    probe = Experiment(None, maps, GLASS, setup, SETTINGS)
+    guess, _ = probe.predicted(fiber, excited_families(case))
+    radius = SpectralRadius(maps, fiber, excited_families(case), bond, glued=setup.model)
+    below = [radius(f * guess) for f in (0.01, 0.1, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 0.99, 0.999, 0.9999)]
+    assert max(below) < 1.0
+    assert radius(1.001 * guess) > 1.0
 
 
 def test_spectral_radius_crosses_one_at_the_predicted_step(maps):

@@ -16,7 +16,7 @@ import pandas as pd
 from ..physics.amplification import AmplificationMaps
 from ..physics.bonds import GluedBondModel
 from ..physics.fiber import Fiber
-from ..physics.fiber3d import FAMILIES, SpectralRadius, critical_steps
+from ..physics.fiber3d import FAMILIES, critical_steps
 from ..physics.material import Material
 from ..physics.reference_steps import fork_reference_step
 from ..study.settings import BisectionSettings, FiberSetup
@@ -31,9 +31,6 @@ from .worker import Worker, check_steps
 GEOMETRY_FAMILIES = {"head_on": ("axial",), "crosswise": FAMILIES, "oblique": FAMILIES}
 #: The family a chain perturbation excites.
 PERTURBATION_FAMILY = {"axial": "axial", "lateral": "bending", "twist": "twist"}
-#: A spectral radius below ``1 - DECAY_MARGIN`` decays; undamped (marginal)
-#: modes sit at 1 up to round-off (~1e-13).
-DECAY_MARGIN = 1e-9
 
 
 def excited_families(case: Case) -> tuple[str, ...]:
@@ -200,9 +197,11 @@ class Experiment:
         model``; docs/liggghts.md, "Run lengths"), whose result is the
         full-length bisection's.
 
-        A run at a step where the composite model's every excited mode
-        decays (spectral radius below 1: damped, below the model's
-        boundary) runs ``decaying_steps`` after contact, any other its full
+        A run at a step where the model's every excited mode decays (a
+        damped fiber below the predicted step ``guess``, the model's exact
+        step over the families the case excites: the least stable mode stops
+        decaying there, ``tests/test_run_length.py`` checks the spectral
+        radius) runs ``decaying_steps`` after contact, any other its full
         length; each ends on one of the full run's energy checks, so it is
         checked at a prefix of them and its ``unstable`` is the full run's.
         Its ``stable`` is provisional: if the bisection ends with one as its
@@ -213,7 +212,7 @@ class Experiment:
         confirmed lower bracket is right, so the result is the full-length
         bisection's whatever the model says; the model sets only the cost."""
         s = self.settings
-        radius = SpectralRadius(self.maps, case.fiber, excited_families(case), self.setup.bond, glued=self.setup.model)
+        damped = case.fiber.beta > 0  # undamped modes are marginal at every step: never decaying
         schedule = self.schedule(case)
         trials: list[Trial] = []
         known: dict[float, RunResult] = {}  # full-length verdicts, and every unstable one
@@ -222,7 +221,7 @@ class Experiment:
         def length(dt: float) -> int:
             """Steps after contact of the run at ``dt``."""
             full = s.steps_at(dt)
-            if radius(dt) >= 1.0 - DECAY_MARGIN or s.decaying_steps >= full:
+            if not (damped and dt < guess) or s.decaying_steps >= full:
                 return full
             approach = case.approach_steps(dt)
             checks = check_steps(approach + full, schedule["chunk"], schedule["chunk_growth"], schedule["chunk_max"])

@@ -614,7 +614,8 @@ class SpectralRadius:
     of a finite fiber's mode ``families`` at step ``dt``: the growth factor
     per step of its least stable mode (rigid-body modes removed; below 1
     every mode decays, 1 is marginal, above 1 one grows). Dense, so any
-    scheme; a few milliseconds per step tried for the LIGGGHTS fibers."""
+    scheme; a few milliseconds per step for the LIGGGHTS fibers (the
+    oracle of the LIGGGHTS run lengths, which test the predicted step)."""
 
     def __init__(self, maps: AmplificationMaps, fiber: Fiber, families: tuple[str, ...], model: str = "composite", glued=None) -> None:
         if fiber.spheres is None:
