@@ -24,6 +24,7 @@ REPOSITORY = Path(__file__).resolve().parents[1]
 BUILD_SCRIPT = REPOSITORY / "src" / "liggghts" / "build.sh"
 DATA_FILE = "bonds.data"
 SCREEN_FILE = "screen.txt"
+#: per-atom vectors gathered after a run (and the scalars rmass, radius)
 GATHERED = ("x", "v", "omega", "f", "torque")
 
 
@@ -50,12 +51,20 @@ class RunKilled(Exception):
 
 
 def run(
-    library: str | None, workdir: Path, commands: list[str], data: str | None = None, *, kill: bool = False, env: dict | None = None
+    library: str | None,
+    workdir: Path,
+    commands: list[str],
+    data: str | None = None,
+    *,
+    kill: bool = False,
+    env: dict | None = None,
+    scalars: tuple[str, ...] = (),
 ) -> dict[str, np.ndarray]:
     """Run ``commands`` in a fresh instance of ``library`` (None: the one
     :mod:`fiberdt.liggghts.capi` chooses) in ``workdir`` (``data`` written
     to :data:`DATA_FILE` first), with ``env`` added to the environment; the
-    arrays of :data:`GATHERED` after the last command, one row per atom ID.
+    arrays of :data:`GATHERED` after the last command, one row per atom ID,
+    and the global scalar of each compute ID of ``scalars`` under its ID.
 
     ``kill``: the child kills itself (SIGKILL) after the commands, like a
     run killed from outside; returns nothing then, raises if it did not die so.
@@ -64,7 +73,7 @@ def run(
     if data is not None:
         (workdir / DATA_FILE).write_text(data)
     request = workdir / "request.json"
-    request.write_text(json.dumps({"library": library, "commands": commands, "kill": kill}))
+    request.write_text(json.dumps({"library": library, "commands": commands, "kill": kill, "scalars": list(scalars)}))
     result = workdir / "result.json"
     result.unlink(missing_ok=True)
     from fiberdt.liggghts.capi import liggghts_environment
@@ -94,6 +103,8 @@ def _child(request_path: str) -> None:
     if request["kill"]:
         os.kill(os.getpid(), signal.SIGKILL)
     gathered = {name: lmp.gather(name, 3) for name in GATHERED}
+    gathered.update({name: [row[0] for row in lmp.gather(name, 1)] for name in ("rmass", "radius")})
+    gathered.update({compute_id: lmp.compute_scalar(compute_id) for compute_id in request["scalars"]})
     lmp.close()
     Path("result.json.tmp").write_text(json.dumps(gathered))
     os.replace("result.json.tmp", "result.json")

@@ -198,3 +198,39 @@ def test_leaving_a_fiber_s_own_pairs_out_of_the_neighbour_lists_changes_no_run(f
         included = {**excluded, "commands": [c for c in excluded["commands"] if c != FIBER_PAIR_EXCLUSION]}
         a, b = worker.run(excluded), worker.run(included)
         assert (a.verdict, a.steps, a.max_energy_ratio) == (b.verdict, b.steps, b.max_energy_ratio), (a, b)
+
+
+@pytest.mark.liggghts
+@pytest.mark.slow
+def test_the_worker_judges_alike_through_the_compute_and_the_python_meter(tmp_path, monkeypatch):
+    """The worker reads the vibration energy through ``compute
+    fiber/vibration`` in the library built from source and through
+    VibrationMeter in Debian's, which has no such style: the composite
+    fiber's crosswise collision below and above its step ends alike in both,
+    verdict, steps and largest energy ratio to the last bit."""
+    from liggghts_library import required_built_library
+
+    from fiberdt.liggghts.capi import LIBRARY_VARIABLE
+    from fiberdt.liggghts.deck import Case, run_request
+    from fiberdt.liggghts.experiments import predicted_step
+    from fiberdt.liggghts.worker import Worker
+    from fiberdt.physics.material import Material
+    from fiberdt.study.settings import FiberSetup
+    from fiberdt.symbolic.derivation import derived_maps
+
+    built = required_built_library()
+    setup = FiberSetup()
+    fiber = setup.fiber(Material(1e-3, 2500.0, 0.3), 2e9, 50.0, "full")
+    case = Case.of(setup, fiber, 1.0, "crosswise")
+    dt = predicted_step(derived_maps("vv"), fiber, ("axial", "bending", "twist"), setup.model)[0]
+    requests = [run_request(case, f * dt, 3000, chunk=20, ke_tolerance=1e-6, chunk_growth=1.1, chunk_max=1000) for f in (0.99, 1.03)]
+    ends = {}
+    for name, library in (("built", built), ("debian", None)):
+        if library:
+            monkeypatch.setenv(LIBRARY_VARIABLE, library)
+        else:
+            monkeypatch.delenv(LIBRARY_VARIABLE, raising=False)
+        with Worker(tmp_path / name) as worker:
+            ends[name] = [(r.verdict, r.steps, r.max_energy_ratio) for r in map(worker.run, requests)]
+    assert [verdict for verdict, *_ in ends["built"]] == ["stable", "unstable"], ends
+    assert ends["built"] == ends["debian"]

@@ -435,3 +435,42 @@ def test_the_binding_loads_the_library_the_environment_names(library, tmp_path):
     assert result["x"].shape == (2, 3)
     with pytest.raises(RuntimeError, match=r"cannot load the LIGGGHTS library .*make setup"):
         run(None, tmp_path / "missing", commands, env={"FIBERDT_LIGGGHTS_LIBRARY": str(tmp_path / "libnone.so")})
+
+
+@pytest.mark.parametrize("bond", ["composite", "fork"])
+def test_the_vibration_compute_is_the_python_meter_bit_for_bit(library, tmp_path, bond):
+    """``compute fiber/vibration`` (the worker's energy check in this build)
+    against :class:`fiberdt.liggghts.energy.VibrationMeter` with the worker
+    request's masses, moments and fibers, on the same spheres of an oblique
+    collision at 100 m/s, at 0.9 x its step: equal to the last bit before contact (where the
+    fibers move rigidly and it is round-off next to their kinetic energy),
+    at contact and well after; LIGGGHTS' masses are the request's."""
+    from dataclasses import replace as with_bond
+
+    from fiberdt.liggghts.deck import Case, run_request, setup_commands
+    from fiberdt.liggghts.deck import data_file as collision_data
+    from fiberdt.liggghts.energy import VibrationMeter
+    from fiberdt.liggghts.experiments import predicted_step
+    from fiberdt.physics.amplification import packaged_maps
+    from fiberdt.physics.fiber3d import FAMILIES
+    from fiberdt.physics.material import Material
+    from fiberdt.study.settings import FiberSetup
+
+    setup = with_bond(FiberSetup(), bond=bond)
+    fiber = setup.fiber(Material(1e-3, 2500.0, 0.3), 1e9, 50.0, "full")
+    case = Case.of(setup, fiber, 100.0, "oblique")
+    dt = 0.9 * predicted_step(packaged_maps("vv"), fiber, FAMILIES, setup.model, bond)[0]
+    request = run_request(case, dt, 0, chunk=1, ke_tolerance=1e-6)
+    meter = VibrationMeter(request["masses"], request["inertias"], request["fibers"])
+    commands = [*setup_commands(case, dt, DATA_FILE), "compute vibration all fiber/vibration"]
+    contact = case.approach_steps(dt)
+    for steps in (0, contact, contact + 600):
+        result = run(library, tmp_path / str(steps), [*commands, f"run {steps}"], collision_data(case), scalars=("vibration", "ke", "rke"))
+        assert list(result["rmass"]) == request["masses"]
+        measured = float(result["vibration"])
+        assert measured == meter(result["x"], result["v"], result["omega"]), steps
+        kinetic = float(result["ke"] + result["rke"])
+        if steps == 0:
+            assert abs(measured) < 1e-12 * kinetic
+        else:
+            assert 0.0 < measured < kinetic

@@ -125,6 +125,15 @@ class Liggghts:
         """Run one input-script command."""
         self._lib.lammps_command(self._handle, text.encode())
 
+    @property
+    def has_project_styles(self) -> bool:
+        """Whether the library was built from source with this project's
+        styles (``src/liggghts/styles``: ``bond_style fiber``, ``compute
+        fiber/vibration``); Debian's has none of them. Asked through the
+        library's ``fiberdt_styles`` symbol, since a LIGGGHTS command with
+        an unknown style would end the process."""
+        return hasattr(self._lib, "fiberdt_styles")
+
     def compute_scalar(self, compute_id: str) -> float:
         """The global scalar of compute ``compute_id``."""
         pointer = self._lib.lammps_extract_compute(self._handle, compute_id.encode(), 0, 0)

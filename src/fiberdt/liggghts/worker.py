@@ -26,7 +26,8 @@ header and line at its start and end, and recomputes the forces) plus the
 energy read, so the checks come on a schedule that grows
 (:func:`check_steps`), thermo prints the step number only (the default
 style evaluates a temperature and writes more), and the energy is read
-through one bound call (:meth:`.capi.Liggghts.scalar_sum`).
+through one bound call (:meth:`.capi.Liggghts.scalar_sum`) of a compute:
+the project's ``fiber/vibration`` where the library was built from source.
 """
 
 from __future__ import annotations
@@ -118,10 +119,20 @@ def check_steps(steps: int, chunk: int, growth: float = 1.0, largest: int | None
     return checks
 
 
+#: The compute of the vibration energy in a library built from source.
+VIBRATION_COMPUTE = "fiberdt_vibration"
+
+
 def _vibration_reader(lmp, request: dict):
     """A function of no arguments that returns the kinetic energy less each
-    fiber's rigid motion now (:class:`fiberdt.liggghts.energy.VibrationMeter`),
-    from the spheres' positions, velocities and spins gathered by atom ID."""
+    fiber's rigid motion now: the library's ``compute fiber/vibration``
+    where it was built from source (``src/liggghts/styles``, a few us a
+    read), else :class:`fiberdt.liggghts.energy.VibrationMeter` (the same
+    arithmetic in Python, about 70 us) on the spheres' positions,
+    velocities and spins gathered by atom ID."""
+    if lmp.has_project_styles:
+        lmp.command(f"compute {VIBRATION_COMPUTE} all fiber/vibration")
+        return lmp.scalar_sum(VIBRATION_COMPUTE)
     from .energy import VibrationMeter
 
     meter = VibrationMeter(request["masses"], request["inertias"], request["fibers"])
@@ -143,13 +154,14 @@ def _run_case(lmp, workdir: Path, request: dict) -> dict:
     # (no temperature compute, one short line; thermo changes no state)
     lmp.command("thermo_style custom step")
     lmp.command("thermo 0")
-    lmp.command("run 0")
-    kinetic = lmp.scalar_sum("ke", "rke")
-    initial = kinetic()
     # the run's criterion (fiberdt.liggghts.energy): the energy that must
     # stay below the initial kinetic energy (the impact's) times 1 + tolerance
+    # (its compute, if any, defined before the first run initialises it)
+    kinetic = lmp.scalar_sum("ke", "rke")
     vibration = request.get("energy") == "vibration"
     energy_of = _vibration_reader(lmp, request) if vibration else kinetic
+    lmp.command("run 0")
+    initial = kinetic()
     measured = "vibration energy" if vibration else "kinetic energy"
     limit = initial * (1.0 + request["ke_tolerance"])
     checks = check_steps(int(request["steps"]), int(request["chunk"]), float(request.get("chunk_growth", 1.0)), request.get("chunk_max"))
