@@ -1,7 +1,8 @@
 """Wall time of the whole default study from scratch with ``snakemake -j2``.
 
 Builds the default config in a scratch copy of this checkout and prints the
-wall time (target: under 6 minutes on two cores) with the load average
+wall time (targets on two cores: under 6 minutes with the composite bond alone,
+under 8 with the fork's bond added, as the default study runs) with the load average
 before and after (the machine may be shared: CPU seconds bend less under
 other load than wall time), the number of jobs, the rules that cost most
 (Snakemake's ``benchmark:`` files: wall and CPU seconds), the CPU of
@@ -190,7 +191,10 @@ def main(argv=None) -> int:
         after = load()
         costs = rule_costs(workdir)
         what = "quick LIGGGHTS study up to its DOE" if args.quick else "default study" if not args.configfile else args.configfile
-        print(f"{what} from scratch, snakemake -j2: {wall:.1f} s wall ({wall / 60:.2f} min; target for the default study: under 6 min)")
+        print(
+            f"{what} from scratch, snakemake -j2: {wall:.1f} s wall ({wall / 60:.2f} min; "
+            "targets: under 6 min with the composite bond alone, under 8 with the fork's added, as the default study runs)"
+        )
         print(f"  {before} before, {after} after (2 cores)")
         print(f"{int(costs.jobs.sum())} jobs; {costs.wall_s.sum():.1f} s of job wall time, {costs.cpu_s.sum():.1f} s of job CPU in all;")
         print(f"Snakemake's own process (scheduling, bookkeeping; its jobs not counted): {float(own_cpu.read_text()):.1f} s CPU")

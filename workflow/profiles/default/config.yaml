@@ -20,5 +20,12 @@ scheduler-greedy-omit-prioritize-by-temp-and-input: true
 # The job rate limiter re-runs the selection every timespan even when no job
 # has finished (Snakemake's default, 100/1s: every second); a finished job
 # triggers a selection by itself. Every 2 s halves the idle selections; it can
-# keep Snakemake up to 2 s past its last job (the timer thread).
+# keep Snakemake up to 2 s past its last job (the timer thread). Each pass
+# of the loop starts one more timer, so every finished job adds a chain that
+# re-runs the selection every timespan to the end (40 jobs of 0.5 s, -j2:
+# 116 selections in 12 s; snakemake/snakemake PR 3744, open), each statting
+# every ready job's inputs. A longer timespan
+# does not pay here: the default study's stages after the LIGGGHTS DOE (170
+# jobs) took 324.0 s at 1000/10s (20.7 s of Snakemake's own CPU) and 324.7 s
+# at 1000/2s (40.4 s): the longer wait at the end ate what it saved.
 max-jobs-per-timespan: 1000/2s
