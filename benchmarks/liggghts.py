@@ -19,7 +19,9 @@ the bare run only), so they bend less under other load than wall times.
    damping conventions, each bisected once per variant of the study's
    settings (``constant``: every run full length, the energy checked every
    ``chunk_steps``; ``full``: every run full length; ``model``: the study's
-   run lengths; ``full16000`` / ``model16000``: 16000 steps after contact):
+   run lengths; ``full16000`` / ``model16000``: 16000 steps after contact;
+   ``bracket1.004``: the study's run lengths from a first bracket of
+   ``[pred / 1.004, pred * sqrt(1.004)]`` instead of 1.01):
    runs, steps, CPU, and each variant's dt_crit against the first
    variant's (same, and the largest and mean relative difference).
 3. ``bond``: the same run of section 1 with each bond law of the deck
@@ -71,6 +73,7 @@ VARIANTS = {
     "model": {"run_length": "model"},
     "full16000": {"run_length": "full", "steps": 16000},
     "model16000": {"run_length": "model", "steps": 16000},
+    "bracket1.004": {"run_length": "model", "bracket": 1.004},
 }
 
 
