@@ -5,6 +5,8 @@ took for an instability."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -210,7 +212,7 @@ def test_the_worker_judges_alike_through_the_compute_and_the_python_meter(tmp_pa
     verdict, steps and largest energy ratio to the last bit."""
     from liggghts_library import required_built_library
 
-    from fiberdt.liggghts.capi import LIBRARY_VARIABLE
+    from fiberdt.liggghts.capi import LIBRARY_NAMES, LIBRARY_VARIABLE
     from fiberdt.liggghts.deck import Case, run_request
     from fiberdt.liggghts.experiments import predicted_step
     from fiberdt.liggghts.worker import Worker
@@ -219,6 +221,14 @@ def test_the_worker_judges_alike_through_the_compute_and_the_python_meter(tmp_pa
     from fiberdt.symbolic.derivation import derived_maps
 
     built = required_built_library()
+    # the build has the compute and Debian's library has not (asked in a
+    # child: a LIGGGHTS library is never loaded into the test process)
+    probe = "import sys; from fiberdt.liggghts.capi import load_library, project_styles; print(project_styles(load_library(sys.argv[1])))"
+    answers = [
+        subprocess.run([sys.executable, "-c", probe, path], capture_output=True, text=True, check=True).stdout.strip()
+        for path in (built, LIBRARY_NAMES[0])
+    ]
+    assert answers == ["True", "False"]
     setup = FiberSetup()
     fiber = setup.fiber(Material(1e-3, 2500.0, 0.3), 2e9, 50.0, "full")
     case = Case.of(setup, fiber, 1.0, "crosswise")

@@ -440,11 +440,12 @@ def test_the_binding_loads_the_library_the_environment_names(library, tmp_path):
 @pytest.mark.parametrize("bond", ["composite", "fork"])
 def test_the_vibration_compute_is_the_python_meter_bit_for_bit(library, tmp_path, bond):
     """``compute fiber/vibration`` (the worker's energy check in this build)
-    against :class:`fiberdt.liggghts.energy.VibrationMeter` with the worker
-    request's masses, moments and fibers, on the same spheres of an oblique
-    collision at 100 m/s, at 0.9 x its step: equal to the last bit before contact (where the
-    fibers move rigidly and it is round-off next to their kinetic energy),
-    at contact and well after; LIGGGHTS' masses are the request's."""
+    against :class:`fiberdt.liggghts.energy.VibrationMeter` with the
+    masses and radii LIGGGHTS holds and the request's fibers (as the worker
+    builds it for Debian's library), on the same spheres of an oblique
+    collision at 100 m/s, at 0.9 x its step: equal to the last bit before
+    contact (where the fibers move rigidly and it is round-off next to their
+    kinetic energy), at contact and well after."""
     from dataclasses import replace as with_bond
 
     from fiberdt.liggghts.deck import Case, run_request, setup_commands
@@ -461,12 +462,12 @@ def test_the_vibration_compute_is_the_python_meter_bit_for_bit(library, tmp_path
     case = Case.of(setup, fiber, 100.0, "oblique")
     dt = 0.9 * predicted_step(packaged_maps("vv"), fiber, FAMILIES, setup.model, bond)[0]
     request = run_request(case, dt, 0, chunk=1, ke_tolerance=1e-6)
-    meter = VibrationMeter(request["masses"], request["inertias"], request["fibers"])
     commands = [*setup_commands(case, dt, DATA_FILE), "compute vibration all fiber/vibration"]
     contact = case.approach_steps(dt)
     for steps in (0, contact, contact + 600):
         result = run(library, tmp_path / str(steps), [*commands, f"run {steps}"], collision_data(case), scalars=("vibration", "ke", "rke"))
-        assert list(result["rmass"]) == request["masses"]
+        masses, radii = list(result["rmass"]), list(result["radius"])
+        meter = VibrationMeter(masses, [0.4 * m * (r * r) for m, r in zip(masses, radii, strict=True)], request["fibers"])
         measured = float(result["vibration"])
         assert measured == meter(result["x"], result["v"], result["omega"]), steps
         kinetic = float(result["ke"] + result["rke"])

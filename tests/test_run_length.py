@@ -16,7 +16,7 @@ import pytest
 
 from fiberdt.liggghts.bisection import RunResult
 from fiberdt.liggghts.deck import BONDS, Case
-from fiberdt.liggghts.experiments import Experiment, excited_families
+from fiberdt.liggghts.experiments import Experiment, excited_families, predicted_step
 from fiberdt.liggghts.worker import check_steps
 from fiberdt.physics.amplification import packaged_maps
 from fiberdt.physics.fiber3d import SpectralRadius
@@ -156,8 +156,9 @@ def test_every_excited_mode_decays_below_the_predicted_step(maps, bond, geometry
     setup = replace(FiberSetup(), bond=bond)
     fiber = setup.fiber(GLASS, 3e9, beta, "effective")
     case = Case.of(setup, fiber, 1.0, geometry)
-    probe = Experiment(None, maps, GLASS, setup, SETTINGS)
-    guess, _ = probe.predicted(fiber, excited_families(case))
+    # the step the bisection is handed (Experiment.predicted), without an
+    # Experiment: that would look for the LIGGGHTS build the fork's bond needs
+    guess, _ = predicted_step(maps, fiber, excited_families(case), setup.model, bond)
     radius = SpectralRadius(maps, fiber, excited_families(case), bond, glued=setup.model)
     below = [radius(f * guess) for f in (0.01, 0.1, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 0.99, 0.999, 0.9999)]
     assert max(below) < 1.0

@@ -267,7 +267,7 @@ properties:
           first_guess: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 1.0e-6, description: "blind start, s"}
           max_runs: {type: integer, minimum: 2, maximum: 1000, default: 80}
           run_length:
-            description: "full (every run liggghts.steps long) or model (a run where the composite model says every mode decays runs decaying_steps, its stable verdict confirmed at full length if it ends the bisection; the result is the full-length one: docs/liggghts.md)"
+            description: "full (every run liggghts.steps long) or model (a run where the bond's model says every mode decays, a damped fiber below the predicted step, runs decaying_steps, its stable verdict confirmed at full length if it ends the bisection; the result is the full-length one: docs/liggghts.md)"
             type: string
             enum: [model, full]
             default: model

@@ -111,6 +111,12 @@ def load_library(library: str | None = None) -> ctypes.CDLL:
     return lib
 
 
+def project_styles(lib: ctypes.CDLL) -> bool:
+    """Whether the loaded library holds this project's styles (its
+    ``fiberdt_styles`` symbol, in ``src/liggghts/styles``)."""
+    return hasattr(lib, "fiberdt_styles")
+
+
 class Liggghts:
     """One LIGGGHTS instance, reused across cases with ``clear``."""
 
@@ -132,7 +138,7 @@ class Liggghts:
         fiber/vibration``); Debian's has none of them. Asked through the
         library's ``fiberdt_styles`` symbol, since a LIGGGHTS command with
         an unknown style would end the process."""
-        return hasattr(self._lib, "fiberdt_styles")
+        return project_styles(self._lib)
 
     def compute_scalar(self, compute_id: str) -> float:
         """The global scalar of compute ``compute_id``."""

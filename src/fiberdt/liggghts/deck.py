@@ -418,7 +418,7 @@ def run_request(
     allows, the positions dumped every ``dump_every`` steps (0: none) into
     the worker's directory (:data:`fiberdt.liggghts.dump.DUMP_FILE`), judged
     by the kinetic energy ``energy`` (:data:`fiberdt.study.settings.ENERGY_CRITERIA`;
-    ``vibration`` carries each sphere's mass, moment and fiber)."""
+    ``vibration`` carries each sphere's fiber; masses and radii are LIGGGHTS')."""
     if energy not in ENERGY_CRITERIA:
         raise ValueError(f"unknown energy criterion {energy!r}; known: {', '.join(ENERGY_CRITERIA)}")
     total = case.approach_steps(dt) + steps
@@ -439,11 +439,9 @@ def run_request(
 
 
 def _spheres(case: Case) -> dict:
-    """Each sphere's mass (kg), moment of inertia (kg m^2) and fiber, in the
-    order of the data file's atom IDs (the order the worker gathers in)."""
-    material = case.fiber.material
-    fibers = [fiber for fiber, *_ in _positions(case)]
-    return {"masses": [material.mass] * len(fibers), "inertias": [material.moment_of_inertia] * len(fibers), "fibers": fibers}
+    """Each sphere's fiber (molecule ID), in the order of the data file's
+    atom IDs (the order the worker gathers in)."""
+    return {"fibers": [fiber for fiber, *_ in _positions(case)]}
 
 
 def input_script(case: Case, dt: float, steps: int, *, thermo_every: int = 100, dump_every: int = 0) -> str:

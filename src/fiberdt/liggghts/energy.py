@@ -44,7 +44,9 @@ class VibrationMeter:
     Zero for fibers that move as rigid bodies, all of the kinetic energy for
     a mode with neither momentum nor angular momentum.
 
-    Read at every energy check of a run, so written for 22 spheres: one pass
+    Read at every energy check of a run where the library has no ``compute
+    fiber/vibration`` (Debian's; the build from source does this sum in C++,
+    ``src/liggghts/styles/compute_fiber_vibration.*``), so written for 22 spheres: one pass
     of plain float sums per fiber (mass-weighted moments of x and v about
     the origin, shifted to the centre of mass afterwards) and a 3 x 3 solve
     by cofactors; with numpy per call a check cost half a millisecond, a

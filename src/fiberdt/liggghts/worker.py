@@ -128,14 +128,20 @@ def _vibration_reader(lmp, request: dict):
     fiber's rigid motion now: the library's ``compute fiber/vibration``
     where it was built from source (``src/liggghts/styles``, a few us a
     read), else :class:`fiberdt.liggghts.energy.VibrationMeter` (the same
-    arithmetic in Python, about 70 us) on the spheres' positions,
-    velocities and spins gathered by atom ID."""
+    arithmetic in Python, about 75 us a read) on the spheres' positions,
+    velocities and spins gathered by atom ID. Both take each sphere's mass
+    and radius from LIGGGHTS (``rmass``, ``radius``; the moment ``0.4 m (r
+    r)``), so both give the same number to the last bit for any material
+    (LIGGGHTS computes ``rmass`` in another order than
+    :attr:`fiberdt.physics.material.Material.mass`)."""
     if lmp.has_project_styles:
         lmp.command(f"compute {VIBRATION_COMPUTE} all fiber/vibration")
         return lmp.scalar_sum(VIBRATION_COMPUTE)
     from .energy import VibrationMeter
 
-    meter = VibrationMeter(request["masses"], request["inertias"], request["fibers"])
+    masses = [row[0] for row in lmp.gather("rmass", 1)]
+    radii = [row[0] for row in lmp.gather("radius", 1)]
+    meter = VibrationMeter(masses, [0.4 * m * (r * r) for m, r in zip(masses, radii, strict=True)], request["fibers"])
     position, velocity, omega = (lmp.gatherer(name) for name in ("x", "v", "omega"))
 
     def read() -> float:

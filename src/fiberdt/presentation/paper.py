@@ -106,7 +106,8 @@ def run_lengths_sentence(bisection) -> str:
     if bisection.run_length == "full":
         return ""
     return (
-        f"A run at a step where the composite model says every excited mode decays runs {bisection.decaying_steps} steps; "
+        "A run at a step where the bond's model says every excited mode decays (a damped fiber below the predicted step) "
+        f"runs {bisection.decaying_steps} steps; "
         "its stable verdict is provisional, the final lower bracket is confirmed at full length and a failed "
         "confirmation replays the bisection at full length, so each result is the full-length bisection's."
     )

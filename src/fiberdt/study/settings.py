@@ -19,7 +19,8 @@ from ..physics.material import Material
 RUN_LENGTHS = ("full", "model")
 #: The energy a run is judged by: ``vibration`` (the kinetic energy less each
 #: fiber's rigid motion) or ``total`` (the study's; docs/liggghts.md, "The
-#: energy criterion"; computed by :mod:`fiberdt.liggghts.energy`).
+#: energy criterion"; :mod:`fiberdt.liggghts.energy`, or LIGGGHTS' ``compute fiber/vibration``
+#: in the build from source).
 ENERGY_CRITERIA = ("vibration", "total")
 
 
