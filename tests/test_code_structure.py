@@ -12,7 +12,7 @@ from pathlib import Path
 import grimp
 import pytest
 
-from fiberdt.workflow.importgraph import LOG_ONLY, import_graph, imported_modules, notebook_source
+from fiberdt.workflow.importgraph import LIBRARY_SOURCES, LOG_ONLY, import_graph, imported_modules, notebook_source, script_code
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -232,6 +232,18 @@ def test_imports_only_a_type_checker_runs_are_no_code_inputs():
         "def f():\n    from fiberdt.physics import limits\n"
     )
     assert imported_modules(source) == {"fiberdt.study.counts", "fiberdt.physics.limits"}
+
+
+def test_the_rules_that_load_liggghts_have_its_sources_as_code_inputs():
+    """An edit of a bond style, patch or the build script (a new library)
+    reruns the rules whose scripts can load LIGGGHTS, and no other: the
+    shard has every tracked file of src/liggghts among its code inputs, the
+    eigenvalue DOE none."""
+    tracked = subprocess.run(["git", "ls-files", str(LIBRARY_SOURCES)], cwd=REPO, capture_output=True, text=True, check=True).stdout.split()
+    assert any(f.endswith(".cpp") for f in tracked) and any(f.endswith(".patch") for f in tracked)
+    for rule in ("liggghts_shard", "liggghts_validation"):
+        assert set(tracked) <= set(script_code(rule)), rule
+    assert not any(f.startswith(str(LIBRARY_SOURCES)) for f in script_code("eigen_doe"))
 
 
 @pytest.mark.parametrize(

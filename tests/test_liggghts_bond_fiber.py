@@ -437,6 +437,14 @@ def test_the_binding_loads_the_library_the_environment_names(library, tmp_path):
         run(None, tmp_path / "missing", commands, env={"FIBERDT_LIGGGHTS_LIBRARY": str(tmp_path / "libnone.so")})
 
 
+def test_the_vibration_compute_refuses_atom_ids_with_a_gap(library, tmp_path):
+    """``compute fiber/vibration`` sums over atom IDs 1..N: with IDs 1, 2, 4
+    it would leave a sphere out, so the run stops with an error saying so."""
+    commands = [*deck("fork", "effective", CHAIN_COEFFICIENTS, {}), "compute vibration all fiber/vibration", "run 0"]
+    with pytest.raises(RuntimeError, match="needs consecutive atom IDs"):
+        run(library, tmp_path, commands, data_file(chain(3, ids=[1, 2, 4]), (-0.01, 0.02)), scalars=("vibration",))
+
+
 @pytest.mark.parametrize("bond", ["composite", "fork"])
 def test_the_vibration_compute_is_the_python_meter_bit_for_bit(library, tmp_path, bond):
     """``compute fiber/vibration`` (the worker's energy check in this build)

@@ -37,10 +37,13 @@ ORIG_SHA256=c18721d9a870c5170f03b91e4f1ffe13335c66ed1f0ff2c64ebd3be91c37867a
 POOL_URL=http://deb.debian.org/debian/pool/main/l/liggghts
 TOP=LIGGGHTS-PUBLIC-3.8.0
 APT_SOURCE_FILE=/etc/apt/sources.list.d/fiberdt-liggghts-src.sources
-# The upstream CMakeLists' own flags for GCC (it uses them when none are given);
-# stated here so that CXXFLAGS in the environment cannot change the build.
-CXX_FLAGS="-O2 -funroll-loops -fstrict-aliasing -Wall -Wno-uninitialized -std=c++11 -Wno-literal-suffix -fPIC"
-C_FLAGS="-O2 -fPIC"
+# The upstream CMakeLists' own flags for GCC (it uses them when none are given),
+# stated here so that CXXFLAGS in the environment cannot change the build, plus
+# -ffp-contract=off: GCC would otherwise fuse a*b+c into one FMA where the
+# target has it (aarch64; x86-64's baseline has none, so nothing changes here),
+# and compute fiber/vibration would no longer equal the Python meter to the bit.
+CXX_FLAGS="-O2 -funroll-loops -fstrict-aliasing -ffp-contract=off -Wall -Wno-uninitialized -std=c++11 -Wno-literal-suffix -fPIC"
+C_FLAGS="-O2 -ffp-contract=off -fPIC"
 CMAKE_OPTIONS="-G Ninja -DCMAKE_BUILD_TYPE= -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON -DCMAKE_DISABLE_FIND_PACKAGE_VTK=ON -DCMAKE_DISABLE_FIND_PACKAGE_JPEG=ON -Wno-dev"
 
 say() { echo "liggghts build: $*"; }

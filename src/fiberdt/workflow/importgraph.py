@@ -20,6 +20,14 @@ PACKAGE = "fiberdt"
 #: is no result), so a new log format reruns nothing. Each imports nothing
 #: of the package (a test holds it).
 LOG_ONLY = frozenset({"fiberdt.workflow.logs"})
+#: The module that loads LIGGGHTS, and the repository folder the library is
+#: built from (src/liggghts: build script, patches, this project's styles).
+#: A rule whose code can load the library has every file there as a code
+#: input: a new bond style or patch is a new library (a new cache key of
+#: src/liggghts/build.sh), so it reruns the LIGGGHTS rules and nothing else.
+#: Conservative where Debian's library runs (it holds none of them).
+LIBRARY_LOADER = "fiberdt.liggghts.capi"
+LIBRARY_SOURCES = Path("src") / "liggghts"
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 SOURCE_ROOT = PACKAGE_DIR.parent
 
@@ -142,7 +150,8 @@ def notebook_source(path: str | Path) -> str:
 
 def code_inputs(path: str | Path, relative_to: str | Path | None = None) -> list[str]:
     """Source files a script or notebook depends on: its imports' closure
-    (the :data:`LOG_ONLY` modules left out).
+    (the :data:`LOG_ONLY` modules left out), and the LIGGGHTS library's
+    sources (:data:`LIBRARY_SOURCES`) where that closure can load it.
 
     Returns
     -------
@@ -153,7 +162,10 @@ def code_inputs(path: str | Path, relative_to: str | Path | None = None) -> list
     path = Path(path)
     source = notebook_source(path) if path.suffix == ".ipynb" else path.read_text()
     root = Path(relative_to) if relative_to is not None else SOURCE_ROOT.parent
-    files = {module_file(m) for m in module_closure(imported_modules(source) - LOG_ONLY)}
+    closure = module_closure(imported_modules(source) - LOG_ONLY)
+    files = {module_file(m) for m in closure}
+    if LIBRARY_LOADER in closure:
+        files |= {f for f in (SOURCE_ROOT.parent / LIBRARY_SOURCES).rglob("*") if f.is_file()}
     return sorted(str(f.relative_to(root.resolve())) for f in files if f is not None)
 
 

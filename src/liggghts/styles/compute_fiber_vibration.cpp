@@ -45,6 +45,9 @@ void ComputeFiberVibration::init()
 {
   if (comm->nprocs != 1) error->all(FLERR,"Compute fiber/vibration runs on one process");
   if (atom->map_style == 0) error->all(FLERR,"Compute fiber/vibration needs an atom map (atom_modify map array)");
+  // compute_scalar visits atom IDs 1..natoms: a gap would leave spheres out
+  if (!atom->tag_enable || !atom->tag_consecutive())
+    error->all(FLERR,"Compute fiber/vibration needs consecutive atom IDs 1..N");
 }
 
 /* ---------------------------------------------------------------------- */
