@@ -417,7 +417,7 @@ def test_paper_states_the_detector_bias_of_the_table():
     assert macros["DetectorStepsLongest"] == "32000"
     assert macros["DetectorLongestOverPredicted"] == "-0.10"
     assert macros["DetectorTolerancePercent"] == "0.02"
-    assert "decays runs 500 steps" in macros["LiggghtsRunLengths"]
+    assert "below the predicted step) runs 500 steps" in macros["LiggghtsRunLengths"]
     # one case above the tolerance up to the longest runs: counted, and named with its bias just short of them
     table = detector_table({1000: 0.01, 8000: 0.001, 16000: 0.0005, 32000: 0.0})
     late = (table.case == "oblique collision") & (table.beta == 50.0)
