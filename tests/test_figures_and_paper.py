@@ -933,6 +933,17 @@ def test_fig6_legend_covers_no_sphere():
     fig = figures.fibers(fiber_frames(), meta)
     assert figures.LEGEND_BOX not in figures.legend_problems(fig)
     assert {line.get_label() for line in figures.legend_handles(fig)} == {"fiber A", "fiber B"}
+    # no fraction of the prediction recorded: none claimed
+    assert "predicted step" not in fig.get_suptitle()
+    plt.close(fig)
+
+
+def test_fig6_says_the_snapshot_ran_at_a_fraction_of_the_predicted_step():
+    """The title gave the snapshot's step (a tenth of the prediction) with
+    nothing to tell it from the DOE's step at that point."""
+    meta = {"dt": 1e-9, "dt_over_predicted": 0.1, "geometry": "crosswise", "youngs_modulus": 5e9, "beta": 0.0, "velocity": 100.0}
+    fig = figures.fibers(fiber_frames(), meta)
+    assert "$\\Delta t$ = $1\\times 10^{-9}$ s (0.1 $\\times$ the predicted step)" in fig.get_suptitle()
     plt.close(fig)
 
 
@@ -1015,7 +1026,24 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     ]
     assert fork.seconds_per_point.tolist() == pytest.approx([2.1, 2.0, 6.0])
     # the blind start's first guess as the runs took it (was typed: "(1e-6 s)")
-    assert costs[costs.method == "LIGGGHTS, blind start"].detail.iloc[0].startswith("first guess 2e-06 s; ")
+    # ... and the criterion it was judged by (the bracketed start's is another)
+    blind_detail = costs[costs.method == "LIGGGHTS, blind start"].detail.iloc[0]
+    assert blind_detail.startswith("first guess 2e-06 s, total kinetic energy as the criterion; ")
+    assert "crashed" not in blind_detail
+    # the crashed runs it restarted the worker for are part of its wall time: said where there are any
+    crashed = method_costs(
+        pd.DataFrame({"cpu_time": [30.0]}),
+        5400,
+        sample,
+        pd.DataFrame({"cpu_time": [170.0]}),
+        5400,
+        bonds,
+        {"fork's bond": blind.assign(worker_restarts=3)},
+    )
+    assert (
+        "; 3 runs crashed the worker (each restarted, its run unstable); "
+        in crashed.set_index("method").detail["LIGGGHTS, fork's bond, blind start"]
+    )
     # the blind sample's points are counted as the paper counts them (per convention), not as rows
     both = pd.concat([blind, blind.assign(damping_mass="effective")], ignore_index=True)
     twice = method_costs(

@@ -24,7 +24,9 @@ params = snakemake.params
 setup = FiberSetup.from_params(params.setup)
 fiber = setup.fiber(Material(**params.material), params.youngs_modulus, 0.0, params.damping_mass)
 case = Case.of(setup, fiber, params.velocity, params.geometry)
-dt = 0.1 * predicted_step(load_maps(snakemake.input.maps), fiber)[0]
+# well inside the stable range: the figure shows a collision, not an instability
+fraction = 0.1
+dt = fraction * predicted_step(load_maps(snakemake.input.maps), fiber)[0]
 steps, every = 100 * setup.spheres, 5
 with (
     scratch_directory(snakemake.resources.tmpdir, snakemake.output.dump) as workdir,
@@ -36,5 +38,12 @@ with (
         shutil.copyfile(workdir / DUMP_FILE, tmp)
 script = write_case(case, Path(snakemake.output.deck).parent, dt, steps, thermo_every=100, dump_every=every)
 log.info("the same case as a deck: %s", script)
-meta = {"dt": dt, "geometry": case.geometry, "youngs_modulus": params.youngs_modulus, "velocity": params.velocity, "beta": 0.0}
+meta = {
+    "dt": dt,
+    "dt_over_predicted": fraction,
+    "geometry": case.geometry,
+    "youngs_modulus": params.youngs_modulus,
+    "velocity": params.velocity,
+    "beta": 0.0,
+}
 write_text(snakemake.output.meta, yaml.safe_dump(meta, sort_keys=True))

@@ -1156,7 +1156,7 @@ def fibers(frames: list[tuple[int, pd.DataFrame]], meta: Mapping) -> plt.Figure:
         ax.set_title(title, fontsize=7)
     fig.suptitle(
         f"{geometry.replace('_', '-')} collision, $E$ = {meta['youngs_modulus'] / 1e9:.3g} GPa, $\\beta$ = {meta['beta']:g}, "
-        f"$v$ = {meta['velocity']:g} m/s, $\\Delta t$ = {tex_number(meta['dt'])} s; largest displacement "
+        f"$v$ = {meta['velocity']:g} m/s, $\\Delta t$ = {tex_number(meta['dt'])} s{_step_fraction(meta)}; largest displacement "
         f"{largest * 1e6:.3g} $\\mu$m",
         fontsize=7,
     )
@@ -1164,6 +1164,13 @@ def fibers(frames: list[tuple[int, pd.DataFrame]], meta: Mapping) -> plt.Figure:
         axes[0].plot([], [], "o", color=color, label=f"fiber {'A' if mol == 1 else 'B'}")
     _legend_below(fig, axes)  # outside the axes: a box inside covered fiber B's last spheres
     return fig
+
+
+def _step_fraction(meta: dict) -> str:
+    """`` (0.1 x the predicted step)`` where the snapshot says what fraction
+    of the 3D prediction it ran at, so that nobody reads its step as the DOE's."""
+    fraction = meta.get("dt_over_predicted")
+    return "" if fraction is None else f" ({fraction:g} $\\times$ the predicted step)"
 
 
 @_rc

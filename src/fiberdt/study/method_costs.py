@@ -8,6 +8,8 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
+from .plan import BLIND_ENERGY
+
 #: ``seconds_per_point`` and ``seconds_total`` are on the clock ``clock``
 #: names: ``CPU`` (Snakemake's benchmark, or the solver sample's process
 #: time) or ``wall`` (LIGGGHTS' in-process wall time, all its runs). Every
@@ -111,9 +113,13 @@ def _liggghts_rows(add, name: str, bond: str, liggghts: pd.DataFrame, blind: pd.
         per_point = float(blind.wall_s.mean())
         # the first guess as the runs took it (the first trial of a bisection), not a typed number
         first_guess = json.loads(blind.verdict_history.iloc[0])[0]["dt"]
+        # a crashed run is an unstable verdict, its restart of the worker part of the wall time
+        restarts = int(blind.worker_restarts.sum()) if "worker_restarts" in blind else 0
+        crashed = f"; {restarts} runs crashed the worker (each restarted, its run unstable)" if restarts else ""
         add(
             f"{name}, blind start",
-            f"first guess {first_guess:g} s; a sample of {sample}; whole-DOE total extrapolated",
+            f"first guess {first_guess:g} s, {BLIND_ENERGY} kinetic energy as the criterion; a sample of {sample}{crashed}; "
+            "whole-DOE total extrapolated",
             len(liggghts),
             per_point,
             per_point * len(liggghts),

@@ -31,6 +31,10 @@ from .design import reference_level, spread_indices
 from .identifiability import SOLVER_RESOLUTION
 from .settings import BisectionSettings, FiberSetup
 
+#: The criterion of the blind sample: the study's own procedure, its blind
+#: first guess with its criterion, the total kinetic energy.
+BLIND_ENERGY = "total"
+
 #: The LIGGGHTS bond laws (:data:`fiberdt.liggghts.deck.BONDS`), each its own method.
 LIGGGHTS_BONDS = ("composite", "fork", "guo")
 #: The bond models the fork's formulas are judged against: its own bond, and
@@ -698,8 +702,8 @@ class Study:
 
     def _params_liggghts_blind(self) -> dict:
         return {
-            # the study's own procedure: its blind first guess and its criterion (total kinetic energy)
-            **self._liggghts_run(replace(self.liggghts.bisection, start="blind", energy="total")),
+            # the study's own procedure: its blind first guess and its criterion
+            **self._liggghts_run(replace(self.liggghts.bisection, start="blind", energy=BLIND_ENERGY)),
             "points": self.blind_points(),
             "damping_masses": list(self.damping_masses),
         }
