@@ -9,7 +9,7 @@ import yaml
 
 from fiberdt.liggghts.deck import Case, write_case
 from fiberdt.liggghts.dump import DUMP_FILE
-from fiberdt.liggghts.experiments import predicted_step, snapshot
+from fiberdt.liggghts.experiments import excited_families, predicted_step, snapshot
 from fiberdt.liggghts.worker import Worker, die_with_parent
 from fiberdt.physics.amplification import load_maps
 from fiberdt.physics.material import Material
@@ -26,7 +26,8 @@ fiber = setup.fiber(Material(**params.material), params.youngs_modulus, 0.0, par
 case = Case.of(setup, fiber, params.velocity, params.geometry)
 # well inside the stable range: the figure shows a collision, not an instability
 fraction = 0.1
-dt = fraction * predicted_step(load_maps(snakemake.input.maps), fiber)[0]
+# the prediction the DOE bisects from: this case's families, the setup's bond
+dt = fraction * predicted_step(load_maps(snakemake.input.maps), fiber, excited_families(case), setup.model, setup.bond)[0]
 steps, every = 100 * setup.spheres, 5
 with (
     scratch_directory(snakemake.resources.tmpdir, snakemake.output.dump) as workdir,
