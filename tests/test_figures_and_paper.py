@@ -1015,7 +1015,12 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     blind = liggghts.iloc[:1].assign(wall_s=3.0, runs=18, verdict_history=history)
     bonds = {"composite bond": liggghts, "fork's bond": liggghts.assign(wall_s=[2.0, 2.2])}
     blinds = {"composite bond": blind, "fork's bond": blind.assign(wall_s=6.0)}
-    costs = method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, bonds, blinds)
+
+    def costs_of(bonds, blinds):
+        """The cost table of these LIGGGHTS bonds beside the same eigen and 3D costs."""
+        return method_costs(pd.DataFrame({"cpu_time": [30.0]}), 5400, sample, pd.DataFrame({"cpu_time": [170.0]}), 5400, bonds, blinds)
+
+    costs = costs_of(bonds, blinds)
     assert costs.method.is_unique
     # one figure per method: the eigen jobs' benchmark (job start-up included) was a second modal-solver row
     assert costs.method.str.contains("modal solver").sum() == 1 and not costs.method.str.contains("DOE jobs \\(modal").any()
@@ -1031,30 +1036,14 @@ def test_costs_give_one_figure_per_method_with_its_clock():
     assert blind_detail.startswith("first guess 2e-06 s, total kinetic energy as the criterion; ")
     assert "crashed" not in blind_detail
     # the crashed runs it restarted the worker for are part of its wall time: said where there are any
-    crashed = method_costs(
-        pd.DataFrame({"cpu_time": [30.0]}),
-        5400,
-        sample,
-        pd.DataFrame({"cpu_time": [170.0]}),
-        5400,
-        bonds,
-        {"fork's bond": blind.assign(worker_restarts=3)},
-    )
+    crashed = costs_of(bonds, {"fork's bond": blind.assign(worker_restarts=3)})
     assert (
         "; 3 runs crashed the worker (each restarted, its run unstable); "
         in crashed.set_index("method").detail["LIGGGHTS, fork's bond, blind start"]
     )
     # the blind sample's points are counted as the paper counts them (per convention), not as rows
     both = pd.concat([blind, blind.assign(damping_mass="effective")], ignore_index=True)
-    twice = method_costs(
-        pd.DataFrame({"cpu_time": [30.0]}),
-        5400,
-        sample,
-        pd.DataFrame({"cpu_time": [170.0]}),
-        5400,
-        {"composite bond": liggghts},
-        {"composite bond": both},
-    )
+    twice = costs_of({"composite bond": liggghts}, {"composite bond": both})
     assert (twice.detail.str.contains("1 DOE points x 2 conventions")).sum() == 2
     assert set(costs[costs.method.str.startswith("LIGGGHTS")].clock) == {"wall"}
     assert set(costs[~costs.method.str.startswith("LIGGGHTS")].clock) == {"CPU"}

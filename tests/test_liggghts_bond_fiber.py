@@ -475,7 +475,7 @@ def test_the_vibration_compute_is_the_python_meter_bit_for_bit(library, tmp_path
     for steps in (0, contact, contact + 600):
         result = run(library, tmp_path / str(steps), [*commands, f"run {steps}"], collision_data(case), scalars=("vibration", "ke", "rke"))
         masses, radii = list(result["rmass"]), list(result["radius"])
-        meter = VibrationMeter(masses, [0.4 * m * (r * r) for m, r in zip(masses, radii, strict=True)], request["fibers"])
+        meter = VibrationMeter.of_spheres(masses, radii, request["fibers"])
         measured = float(result["vibration"])
         assert measured == meter(result["x"], result["v"], result["omega"]), steps
         kinetic = float(result["ke"] + result["rke"])

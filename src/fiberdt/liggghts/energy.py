@@ -52,6 +52,13 @@ class VibrationMeter:
     by cofactors; with numpy per call a check cost half a millisecond, a
     third of a run."""
 
+    @classmethod
+    def of_spheres(cls, mass, radius, fiber) -> VibrationMeter:
+        """The meter of solid spheres of these masses and radii, each moment
+        ``0.4 m (r r)`` grouped as LIGGGHTS' ``compute fiber/vibration``
+        groups it (so that both give the same number to the last bit)."""
+        return cls(mass, [0.4 * m * (r * r) for m, r in zip(mass, radius, strict=True)], fiber)
+
     def __init__(self, mass, inertia, fiber) -> None:
         mass, inertia, fiber = list(map(float, mass)), list(map(float, inertia)), list(fiber)
         self.groups = [

@@ -141,7 +141,7 @@ def _vibration_reader(lmp, request: dict):
 
     masses = [row[0] for row in lmp.gather("rmass", 1)]
     radii = [row[0] for row in lmp.gather("radius", 1)]
-    meter = VibrationMeter(masses, [0.4 * m * (r * r) for m, r in zip(masses, radii, strict=True)], request["fibers"])
+    meter = VibrationMeter.of_spheres(masses, radii, request["fibers"])
     position, velocity, omega = (lmp.gatherer(name) for name in ("x", "v", "omega"))
 
     def read() -> float:
