@@ -290,6 +290,58 @@ def bare_in_worker(steps: int, repeats: int, config: str | Path = REPO / "config
     return 1e6 * (long - short) / (steps - 1)
 
 
+POINT_COLUMNS = ["damping_mass", "youngs_modulus", "beta", "velocity", "geometry"]
+
+
+def doe_runs(doe: pd.DataFrame, runs: int) -> pd.DataFrame:
+    """``runs`` runs of a DOE table, spread evenly over every run its
+    bisections made (``verdict_history``, in the table's order): each with
+    its point's columns, its step ``dt`` and the steps it ran in all
+    (approach included)."""
+    every = []
+    for point, history in zip(doe[POINT_COLUMNS].to_dict("records"), doe.verdict_history, strict=True):
+        every += [{**point, "dt": t["dt"], "total_steps": int(t["steps"])} for t in json.loads(history) if int(t["steps"]) > 0]
+    return pd.DataFrame([every[i] for i in spread_indices(min(runs, len(every)), len(every))])
+
+
+def doe_bare_step(doe: pd.DataFrame, bond: str, runs: int, repeats: int, config: str | Path = REPO / "config" / "config.yaml"):
+    """The DOE's own runs against the bare simulator: (us CPU per step as the
+    worker ran them, with the study's energy checks; us CPU per step of the
+    same runs as one chunk each, less a run of 1 step after contact, per
+    step after contact: the physics of a step in contact alone, which the
+    approach's steps cost no more than) over :func:`doe_runs` of ``doe``
+    (``bond``'s deck), medians of ``repeats``. Each run is as long as it was
+    in the DOE (an unstable one up to the check that stopped it), so the mix
+    of cases, steps and contacts is the DOE's, not one case's."""
+    study = load_study(config)
+    setup, settings = replace(study.liggghts.setup, bond=bond), study.liggghts.bisection
+    as_run = bare = steps = contact_steps = 0.0
+    with tempfile.TemporaryDirectory(prefix="liggghts-doe-bare-") as workdir, Worker(workdir) as worker:
+
+        def cpu(case: Case, dt: float, steps: int, schedule: dict) -> float:
+            request = run_request(case, dt, steps, ke_tolerance=settings.ke_tolerance, energy=settings.energy, **schedule)
+            return statistics.median(worker.run(request).cpu_s for _ in range(repeats))
+
+        for run in doe_runs(doe, runs).itertuples():
+            fiber = setup.fiber(study.material, run.youngs_modulus, run.beta, run.damping_mass)
+            case = Case.of(setup, fiber, run.velocity, run.geometry)
+            after = run.total_steps - case.approach_steps(run.dt)
+            if after < 2:  # stopped before contact: no step in contact to measure
+                continue
+            damped = run.beta > 0
+            checked = {
+                "chunk": settings.chunk,
+                "chunk_growth": settings.chunk_growth if damped else 1.0,
+                "chunk_max": settings.chunk_max if damped else None,
+            }
+            one_chunk = {"chunk": run.total_steps}
+            as_run += cpu(case, run.dt, after, checked)
+            bare += cpu(case, run.dt, after, one_chunk) - cpu(case, run.dt, 1, one_chunk)
+            steps += run.total_steps
+            contact_steps += after - 1
+    return 1e6 * as_run / steps, 1e6 * bare / contact_steps
+
+
 def built_library() -> str:
     """The library of LIGGGHTS built from source: the one
     ``FIBERDT_LIGGGHTS_LIBRARY`` names, else the cached build of the current

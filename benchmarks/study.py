@@ -8,9 +8,13 @@ other load than wall time), the number of jobs, the rules that cost most
 (Snakemake's ``benchmark:`` files: wall and CPU seconds), the CPU of
 Snakemake's own process (scheduling between jobs), and the LIGGGHTS
 DOE: runs, steps, CPU seconds (the shards' own, and what the worker
-reports per run), us per step, and the bare-simulator limit (the bare
-simulator's CPU per step, measured in the worker as in
-``benchmarks/liggghts.py``, times the DOE's steps).
+reports per run), us per step, and the bare-simulator limit: a sample
+of the DOE's own runs (spread over every run of every bisection, each as
+long as it was) run again in the worker after the study, with the study's
+energy checks and as one chunk less a run of 1 step after contact (the
+physics alone; ``benchmarks/liggghts.py``, ``doe_bare_step``), per step
+times the DOE's steps. One case's bare cost does not stand for the DOE's
+(the DOE's mix of geometries, speeds and contacts costs more per step).
 
     .venv/bin/python benchmarks/study.py [--quick] [--keep DIR] [--configfile FILE] [--baseline RESULTS]
 
@@ -94,9 +98,13 @@ def rule_costs(workdir: Path) -> pd.DataFrame:
     return frame.groupby("rule").sum().sort_values("wall_s", ascending=False)
 
 
-def liggghts_doe(workdir: Path, costs: pd.DataFrame, bare_us_per_step: float | None) -> None:
+def liggghts_doe(workdir: Path, costs: pd.DataFrame, config: Path, quick: bool) -> None:
     """Print each LIGGGHTS bond's DOE: runs, steps and CPU, and its
-    bare-simulator limit; and the shards' CPU of all bonds together."""
+    bare-simulator limit, from a sample of the DOE's own runs
+    (``benchmarks/liggghts.py``, :func:`doe_bare_step`); and the shards'
+    CPU of all bonds together."""
+    from liggghts import doe_bare_step
+
     total_steps = 0
     for path in sorted((workdir / "results" / "liggghts").glob("*/doe.csv")):
         doe = pd.read_csv(path)
@@ -104,16 +112,23 @@ def liggghts_doe(workdir: Path, costs: pd.DataFrame, bare_us_per_step: float | N
         total_steps += steps
         print(f"LIGGGHTS DOE, {path.parent.name} bond: {len(doe)} points, {runs} runs, {steps} steps ({steps / len(doe):.0f} per point)")
         print(f"  the worker's own CPU over every run: {worker_cpu:.3g} s, {1e6 * worker_cpu / steps:.2f} us per step")
-        if bare_us_per_step is not None:
-            print(
-                f"  bare-simulator limit (composite deck): {bare_us_per_step:.2f} us per step, {bare_us_per_step * steps / 1e6:.1f} s CPU"
-            )
+        sampled = 4 if quick else BARE_SAMPLE
+        as_run, bare = doe_bare_step(doe, path.parent.name, sampled, 1 if quick else 3, config)
+        print(
+            f"  {sampled} of its runs again (after the study, alone): {as_run:.2f} us per step as the worker ran them; "
+            f"bare-simulator limit (the same runs as one chunk, physics only): {bare:.2f} us per step, "
+            f"{bare * steps / 1e6:.1f} s CPU for the DOE's steps"
+        )
     shards = costs.loc["liggghts_shard"] if "liggghts_shard" in costs.index else None
     if shards is not None and total_steps:
         print(
             f"  shards of every bond ({int(shards.jobs)} jobs): {shards.cpu_s:.1f} s CPU (Snakemake), {shards.wall_s:.1f} s wall summed; "
             f"{1e6 * shards.cpu_s / total_steps:.2f} us CPU per step"
         )
+
+
+#: DOE runs measured again for the bare-simulator limit, spread over the DOE.
+BARE_SAMPLE = 120
 
 
 KEYS = ["damping_mass", "geometry", "youngs_modulus", "beta", "velocity"]
@@ -149,13 +164,6 @@ def against_baseline(workdir: Path, baseline: Path, tolerance: float) -> None:
     if shards:
         cpu = sum(pd.read_csv(path, sep="\t")["cpu_time"].iloc[0] for path in shards)
         print(f"  baseline shards of every bond: {cpu:.1f} s CPU (Snakemake)")
-
-
-def bare_limit(quick: bool) -> float | None:
-    """The bare simulator's CPU per step in the worker (``benchmarks/liggghts.py``)."""
-    from liggghts import bare_in_worker
-
-    return bare_in_worker(200 if quick else 8000, 1 if quick else 5)
 
 
 def main(argv=None) -> int:
@@ -201,11 +209,11 @@ def main(argv=None) -> int:
         print("the costliest rules:")
         print(costs.head(12).to_string(float_format=lambda v: f"{v:.1f}"))
         if any((workdir / "results" / "liggghts").glob("*/doe.csv")):
-            liggghts_doe(workdir, costs, bare_limit(args.quick))
+            config = workdir / (args.configfile or ("quick.yaml" if args.quick else "config/config.yaml"))
+            liggghts_doe(workdir, costs, config, args.quick)
             if args.baseline:
                 from fiberdt.study.config import load_study
 
-                config = workdir / (args.configfile or ("quick.yaml" if args.quick else "config/config.yaml"))
                 against_baseline(workdir, args.baseline, load_study(config).liggghts.bisection.tolerance)
         return 0
     finally:

@@ -58,5 +58,7 @@ def test_study_benchmark_quick_mode():
     assert points == 4
     assert figure(r"(\d+) runs", out) >= 2 * points
     assert figure(r"the worker's own CPU over every run: ([\d.]+) s", out) > 0
-    assert re.search(r"bare-simulator limit \(composite deck\): -?[\d.]+ us per step", out)
+    as_run = figure(r"of its runs again .*?: ([\d.]+) us per step as the worker ran them", out)
+    bare = figure(r"bare-simulator limit \(the same runs as one chunk, physics only\): (-?[\d.]+) us per step", out)
+    assert as_run > 0 and bare < 2 * as_run
     assert figure(r"shards of every bond \((\d+) jobs\)", out) >= 1

@@ -26,6 +26,7 @@ The impact velocity is the closing speed: each fiber moves at half of it.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -157,30 +158,37 @@ class Case:
 HELD_STILL = {"axial": None, "lateral": "0.0 NULL NULL", "twist": "0.0 0.0 0.0"}
 
 
-def _positions(case: Case) -> list[tuple[int, int, float, float, float]]:
+#: Cases whose spheres and data file are kept: a bisection runs one case at
+#: several steps, and neither depends on the step.
+CASES_KEPT = 64
+
+
+@functools.lru_cache(maxsize=CASES_KEPT)
+def _positions(case: Case) -> tuple[tuple[int, int, float, float, float], ...]:
     """(fiber, type, x, y, z) of every sphere."""
     r = case.fiber.material.radius
     d = case.spacing
     n = case.spheres
     length = (n - 1) * d
-    fiber_a = [(1, 1, i * d, 0.0, 0.0) for i in range(n)]
+    fiber_a = tuple((1, 1, i * d, 0.0, 0.0) for i in range(n))
     if case.geometry == "chain":
         return fiber_a
     contact = 2 * r + case.gap * r
     if case.geometry == "head_on":
-        return fiber_a + [(2, 2, length + contact + i * d, 0.0, 0.0) for i in range(n)]
+        return fiber_a + tuple((2, 2, length + contact + i * d, 0.0, 0.0) for i in range(n))
     if case.geometry == "crosswise":
         # B along y, centred over A's middle, one diameter plus gap above
         middle = (n // 2) * d
-        return fiber_a + [(2, 2, middle, i * d - length / 2, contact) for i in range(n)]
+        return fiber_a + tuple((2, 2, middle, i * d - length / 2, contact) for i in range(n))
     # oblique: B's first sphere ahead of A's last, offset sideways, B's axis turned
     lateral = case.oblique_offset * r
     start = np.array([length + math.sqrt(contact**2 - lateral**2), lateral, 0.0])
     angle = math.radians(case.oblique_angle)
     axis = np.array([math.cos(angle), math.sin(angle), 0.0])
-    return fiber_a + [(2, 2, *(start + i * d * axis)) for i in range(n)]
+    return fiber_a + tuple((2, 2, *(float(c) for c in start + i * d * axis)) for i in range(n))
 
 
+@functools.lru_cache(maxsize=CASES_KEPT)
 def data_file(case: Case) -> str:
     """A ``read_data`` file: atoms (hybrid granular molecular) and bonds."""
     atoms = _positions(case)
