@@ -88,6 +88,7 @@ def test_a_fit_below_the_identifiable_level_is_marked_and_printed_as_such():
     alpha with a tight interval. A damped step cannot exceed the undamped
     one, so a negative vv alpha is wrong: the row must say not identifiable,
     and no table, paper table, comparison or shipped alpha may show it."""
+    from fiberdt.presentation.paper import NOT_IDENTIFIED_NOTE, not_identified_note
     from fiberdt.presentation.paper import alpha_table as paper_alpha_table
     from fiberdt.presentation.tables import ALPHA_FORMATS, alpha_cells, to_latex, to_markdown
     from fiberdt.study.reconciliation import reconciliation
@@ -117,6 +118,10 @@ def test_a_fit_below_the_identifiable_level_is_marked_and_printed_as_such():
         assert ("not identifiable" in text or " n.i. " in text) and not any(w in text for w in wrong), text
         assert not any(w in text for w in worst), text  # nor the worst residual of a fit that means nothing
         assert f"{float(wide.alpha.iloc[0]):.4f}" in text
+    # the caption explains "n.i." exactly where its table prints it
+    assert not_identified_note(both) == NOT_IDENTIFIED_NOTE and " n.i. " in paper_alpha_table(both, "eigen", "full")
+    identified = wide.assign(n_particles=500)
+    assert not_identified_note(identified) == "" and "n.i." not in paper_alpha_table(identified, "eigen", "full")
     published = pd.DataFrame(
         [
             {"method": "eigen", "scheme": "vv", "system": "chain", "n_particles": n, "alpha": 2.8, "adj_r2": 0.999, "damping_mass": "full"}

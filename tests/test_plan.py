@@ -105,8 +105,11 @@ def test_the_method_registry():
     assert plan.methods["liggghts_fork"].groups[("oblique", "effective")] == [paths.liggghts("doe", "fork")]
     assert plan.alpha_table_files() == [paths.alpha_table(m) for m in plan.methods]
     assert list(study(liggghts={"enabled": False}, fiber3d={"sweep": []}).methods) == ["eigen", "fiber3d"]
+    assert plan.fit_inputs("liggghts", "oblique") == {dm: [paths.liggghts("doe", "composite")] for dm in plan.damping_masses}
+    assert plan.fit_input_files("liggghts", "oblique") == [paths.liggghts("doe", "composite")]  # one table, both conventions
+    assert list(plan.fit_inputs("eigen", "axial")) == list(plan.damping_masses)
     with pytest.raises(ValueError, match="no eigen fit"):
-        plan.fit_inputs("eigen", "oblique", "full")
+        plan.fit_inputs("eigen", "oblique")
 
 
 def test_the_targets_of_the_default_study():

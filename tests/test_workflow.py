@@ -145,7 +145,7 @@ def test_new_particle_count_recomputes_only_that_count(smoke_copy):
     extra.write_text(study.replace("eigen:\n  particles: [5, 20]", "eigen:\n  particles: [5, 20, 7]"))
     jobs = planned_jobs(snakemake(smoke_copy, "--configfile", str(extra), "-n"))
     assert jobs["eigen_doe"] == 6  # 3 schemes x 2 damping conventions, N = 7 only
-    assert jobs["fit"] == 2  # the axial chain's fit of each damping convention holds every (scheme, N)
+    assert jobs["fit"] == 1  # the axial chain's fit (every damping convention) holds every (scheme, N)
     assert "derive" not in jobs and "liggghts_shard" not in jobs and "fiber3d_doe" not in jobs
 
 

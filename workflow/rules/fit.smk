@@ -1,24 +1,29 @@
 # Regression dt = dt_ref / (1 + alpha beta), both fits against both reference
-# steps, one job per method, system and damping convention; the alpha tables.
+# steps, one job per method and system (every damping convention: a fit costs
+# less than a job's start-up); the alpha tables.
 
 
 rule fit:
     input:
-        does=lambda wc: STUDY.fit_inputs(wc.method, wc.system, wc.damping_mass),
+        does=lambda wc: STUDY.fit_input_files(wc.method, wc.system),
         code=script_code("fit"),
     output:
-        alpha=paths.fit("{method}", "{system}", "{damping_mass}"),
-        residuals=paths.residuals("{method}", "{system}", "{damping_mass}"),
+        alpha=[paths.fit("{method}", "{system}", dm) for dm in STUDY.damping_masses],
+        residuals=[
+            paths.residuals("{method}", "{system}", dm) for dm in STUDY.damping_masses
+        ],
     log:
-        "results/logs/fit/{method}/{system}/{damping_mass}.log",
+        "results/logs/fit/{method}/{system}.log",
     benchmark:
-        "results/benchmarks/fit/{method}/{system}/{damping_mass}.tsv"
+        "results/benchmarks/fit/{method}/{system}.tsv"
     wildcard_constraints:
         system="[a-z_]+",
     conda:
         "../../envs/fiberdt.yaml"
     params:
         **STUDY.params("fit"),
+        does=lambda wc: STUDY.fit_inputs(wc.method, wc.system),
+        damping_masses=list(STUDY.damping_masses),
         grid=lambda wc: STUDY.doe_grid(wc.method),
         fitted_as=lambda wc: STUDY.method(wc.method).fitted_as,
         per_geometry=lambda wc: STUDY.is_liggghts(wc.method),

@@ -3,6 +3,7 @@
 import yaml
 
 from fiberdt.presentation.paper import (
+    PAPER_ALPHA_TABLES,
     PaperData,
     alpha_table,
     bonds_table,
@@ -10,6 +11,7 @@ from fiberdt.presentation.paper import (
     fork_examples_table,
     fork_table,
     numbers,
+    paper_alpha_particles,
     published_table,
     validation_table,
 )
@@ -69,6 +71,5 @@ write_text(
 )
 write_text(output.costs, costs_table(data.costs) if data.costs is not None else "% no costs in this study\n")
 write_text(output.bonds, bonds_table(data) if study.liggghts_bonds else "% no LIGGGHTS in this study\n")
-for method in ("eigen", "fiber3d", "liggghts"):
-    particles = study.fiber3d.particles if method == "fiber3d" else None
-    write_text(output[f"alpha_{method}"], alpha_table(alpha, method, dm, particles=particles))
+for method in PAPER_ALPHA_TABLES:
+    write_text(output[f"alpha_{method}"], alpha_table(alpha, method, dm, particles=paper_alpha_particles(study, method)))

@@ -1329,6 +1329,9 @@ def numbers(data: PaperData) -> str:
         _macro("ForkExamplesSentence", fork_examples_sentence(data.fork_examples) if _present(data.fork_examples) else ""),
     ]
     lines += _flag("sweep", bool(data.sweeps))
+    for method, suffix in PAPER_ALPHA_TABLES.items():
+        rows = paper_alpha_rows(data.alpha, method, dm, particles=paper_alpha_particles(study, method))
+        lines.append(_macro(f"NotIdentifiedNote{suffix}", not_identified_note(rows)))
     for scheme, macro in SCHEME_MACRO.items():
         lines += _flag(f"scheme{macro.lower()}", eigen_on and scheme in study.eigen.schemes)
     lines += [
@@ -1410,18 +1413,51 @@ def system_label(system: str) -> str:
     return SYSTEM_LABELS.get(system, system.replace("_", " "))
 
 
-def alpha_table(
+#: The methods with an alpha table in the paper, and the macro suffix of each.
+PAPER_ALPHA_TABLES = {"eigen": "Eigen", "fiber3d": "Fiberthreed", "liggghts": "Liggghts"}
+#: What an alpha table's caption says of "n.i." where the table prints it.
+NOT_IDENTIFIED_NOTE = r"n.i.: the design does not identify $\alpha$, and no CI or $R^2$ is given; "
+
+
+def paper_alpha_particles(study: Study, method: str) -> tuple[int, ...] | None:
+    """The particle counts of ``method``'s alpha table in the paper: the 3D
+    DOE's (the sweep's every N is Fig. alpha's), every count otherwise."""
+    return tuple(study.fiber3d.particles) if method == "fiber3d" else None
+
+
+def paper_alpha_rows(
     alpha: pd.DataFrame, method: str, damping_mass: str, reference_step: str = "dt_guo", particles: Iterable[int] | None = None
-) -> str:
-    """One method's alpha table for the paper: one convention and reference
+) -> pd.DataFrame:
+    """The rows of :func:`alpha_table`: one method, convention and reference
     step; with ``particles``, only those particle counts and the infinite
-    fiber (a long N sweep belongs in a figure, not on a page)."""
+    fiber, and each N's fit with the most points."""
+    if alpha is None or "method" not in alpha:
+        return pd.DataFrame()
     rows = alpha[(alpha.method == method) & (alpha.damping_mass == damping_mass) & (alpha.reference_step == reference_step)]
     if particles is not None:
         rows = rows[rows.n_particles.isin([*particles, INFINITE])]
         # an N both in the DOE and in the sweep: the fit with more points (the DOE's)
         key = ["system", "scheme", "n_particles", "fit"]
         rows = rows.sort_values("n_points", ascending=False, kind="stable").drop_duplicates(key).sort_index()
+    return rows
+
+
+def not_identified_note(rows: pd.DataFrame) -> str:
+    """:data:`NOT_IDENTIFIED_NOTE` where the table of ``rows`` prints "n.i."
+    (a fit whose design does not identify alpha), else nothing: a caption
+    explains only what its table shows."""
+    if rows.empty or "alpha" not in rows:
+        return ""
+    return NOT_IDENTIFIED_NOTE if (alpha_cells(rows).alpha.astype(object) == NOT_IDENTIFIABLE).any() else ""
+
+
+def alpha_table(
+    alpha: pd.DataFrame, method: str, damping_mass: str, reference_step: str = "dt_guo", particles: Iterable[int] | None = None
+) -> str:
+    """One method's alpha table for the paper: one convention and reference
+    step; with ``particles``, only those particle counts and the infinite
+    fiber (a long N sweep belongs in a figure, not on a page)."""
+    rows = paper_alpha_rows(alpha, method, damping_mass, reference_step, particles)
     frame = (
         alpha_cells(rows)[ALPHA_PAPER_COLUMNS]
         .assign(

@@ -551,12 +551,20 @@ class Study:
         present |= {name: bond in self.liggghts_bonds for name, bond in LIGGGHTS_METHOD_BONDS.items()}
         return {name: self.method(name) for name in METHODS if present[name]}
 
-    def fit_inputs(self, method: str, system: str, damping_mass: str) -> list[str]:
-        """The DOE tables one fit reads; a group the study does not hold is refused."""
+    def fit_inputs(self, method: str, system: str) -> dict[str, list[str]]:
+        """The DOE tables the fits of one method and system read, per damping
+        convention (one fit job fits every convention: the job's start-up,
+        statsmodels' imports, costs more than a fit); a system the study does
+        not fit is refused."""
         groups = self.method(method).groups
-        if (system, damping_mass) not in groups:
-            raise ValueError(f"the study has no {method} fit for system {system}, damping mass {damping_mass}")
-        return groups[(system, damping_mass)]
+        inputs = {dm: groups[(system, dm)] for dm in self.damping_masses if (system, dm) in groups}
+        if not inputs:
+            raise ValueError(f"the study has no {method} fit for system {system}")
+        return inputs
+
+    def fit_input_files(self, method: str, system: str) -> list[str]:
+        """Every DOE table of :meth:`fit_inputs`, once each (the fit job's inputs)."""
+        return sorted({f for files in self.fit_inputs(method, system).values() for f in files})
 
     def alpha_table_files(self) -> list[str]:
         """The alpha tables of the study."""
