@@ -997,6 +997,28 @@ def test_the_conclusions_give_the_unsafe_excess_of_every_convention():
     assert "\\UnsafeAnyNonlinVV" in conclusions and "with damping mass \\DampingMass{} against" in conclusions
 
 
+def test_captions_explain_n_i_exactly_where_a_table_prints_it():
+    """Each alpha table's caption, and the published table's pointer to the
+    3D table, say "n.i." only where the table of the same rows prints it."""
+    from fiberdt.presentation.paper import NOT_IDENTIFIED_NOTE, NOT_IDENTIFIED_PUBLISHED, paper_alpha_particles, paper_alpha_rows
+    from fiberdt.presentation.paper import alpha_table as paper_table
+
+    config = validate_config({"eigen": {"particles": [10, 500], "schemes": ["vv"]}, "fiber3d": {"enabled": False}})
+    study = Study(config)
+    for unidentified in (False, True):
+        table = alpha_table([("eigen", "vv", n, 3.9) for n in (10, 500)] + [("fiber3d", "vv", n, 5.3) for n in (11, 500)])
+        table.loc[(table.method == "fiber3d") & (table.n_particles == 500), "identifiable"] = not unidentified
+        macros = macros_of(numbers(PaperData(study=study, alpha=table, published=pd.DataFrame(columns=ALPHA_COLUMNS))))
+        printed = paper_table(table, "fiber3d", "full", particles=paper_alpha_particles(study, "fiber3d"))
+        assert ("n.i." in printed) == unidentified
+        assert len(paper_alpha_rows(table, "fiber3d", "full", particles=paper_alpha_particles(study, "fiber3d"))) == 4
+        assert macros["NotIdentifiedNoteFiberthreed"] == (NOT_IDENTIFIED_NOTE if unidentified else "")
+        assert macros["NotIdentifiedClausePublished"] == (NOT_IDENTIFIED_PUBLISHED if unidentified else "")
+        assert macros["NotIdentifiedNoteEigen"] == "" and "n.i." not in paper_table(table, "eigen", "full")
+    template = (Path(__file__).resolve().parents[1] / "paper" / "paper.tex").read_text()
+    assert "n.i." not in template  # every "n.i." of a caption comes from a macro
+
+
 def test_costs_give_one_figure_per_method_with_its_clock():
     """Section 10 quoted "modal solver 0.002 s/point" against the table's
     0.00562 (two rows of one method, two definitions), labelled LIGGGHTS'

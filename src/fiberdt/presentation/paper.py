@@ -1331,7 +1331,10 @@ def numbers(data: PaperData) -> str:
     lines += _flag("sweep", bool(data.sweeps))
     for method, suffix in PAPER_ALPHA_TABLES.items():
         rows = paper_alpha_rows(data.alpha, method, dm, particles=paper_alpha_particles(study, method))
-        lines.append(_macro(f"NotIdentifiedNote{suffix}", not_identified_note(rows)))
+        note = not_identified_note(rows)
+        lines.append(_macro(f"NotIdentifiedNote{suffix}", note))
+        if method == "fiber3d":  # the published table's dashes point to the 3D table's n.i.
+            lines.append(_macro("NotIdentifiedClausePublished", NOT_IDENTIFIED_PUBLISHED if note else ""))
     for scheme, macro in SCHEME_MACRO.items():
         lines += _flag(f"scheme{macro.lower()}", eigen_on and scheme in study.eigen.schemes)
     lines += [
@@ -1416,7 +1419,9 @@ def system_label(system: str) -> str:
 #: The methods with an alpha table in the paper, and the macro suffix of each.
 PAPER_ALPHA_TABLES = {"eigen": "Eigen", "fiber3d": "Fiberthreed", "liggghts": "Liggghts"}
 #: What an alpha table's caption says of "n.i." where the table prints it.
-NOT_IDENTIFIED_NOTE = r"n.i.: the design does not identify $\alpha$, and no CI or $R^2$ is given; "
+NOT_IDENTIFIED_NOTE = r"n.i.: the design does not identify $\alpha$, and no CI, $R^2$ or worst unsafe residual is given; "
+#: What the published table's caption says of the 3D table's "n.i.", where that table prints it.
+NOT_IDENTIFIED_PUBLISHED = r"; where its design does not identify $\alpha$, Table~\ref{tab:fiber3d} prints n.i."
 
 
 def paper_alpha_particles(study: Study, method: str) -> tuple[int, ...] | None:
