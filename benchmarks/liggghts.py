@@ -296,49 +296,63 @@ POINT_COLUMNS = ["damping_mass", "youngs_modulus", "beta", "velocity", "geometry
 def doe_runs(doe: pd.DataFrame, runs: int) -> pd.DataFrame:
     """``runs`` runs of a DOE table, spread evenly over every run its
     bisections made (``verdict_history``, in the table's order): each with
-    its point's columns, its step ``dt`` and the steps it ran in all
-    (approach included)."""
+    its point's columns, its step ``dt``, the steps it ran in all (approach
+    included) and whether it was stable."""
     every = []
     for point, history in zip(doe[POINT_COLUMNS].to_dict("records"), doe.verdict_history, strict=True):
-        every += [{**point, "dt": t["dt"], "total_steps": int(t["steps"])} for t in json.loads(history) if int(t["steps"]) > 0]
+        every += [
+            {**point, "dt": t["dt"], "total_steps": int(t["steps"]), "stable": bool(t["stable"])}
+            for t in json.loads(history)
+            if int(t["steps"]) > 0
+        ]
     return pd.DataFrame([every[i] for i in spread_indices(min(runs, len(every)), len(every))])
 
 
 def doe_bare_step(doe: pd.DataFrame, bond: str, runs: int, repeats: int, config: str | Path = REPO / "config" / "config.yaml"):
     """The DOE's own runs against the bare simulator: (us CPU per step as the
-    worker ran them, with the study's energy checks; us CPU per step of the
-    same runs as one chunk each, less a run of 1 step after contact, per
-    step after contact: the physics of a step in contact alone, which the
-    approach's steps cost no more than) over :func:`doe_runs` of ``doe``
-    (``bond``'s deck), medians of ``repeats``. Each run is as long as it was
-    in the DOE (an unstable one up to the check that stopped it), so the mix
-    of cases, steps and contacts is the DOE's, not one case's."""
+    study runs them, :meth:`Experiment.run` with its energy checks; us CPU
+    per step of the same runs as one chunk each, less a run of 1 step after
+    contact, per step after contact: the physics of a step in contact alone,
+    which the approach's steps cost no more than) over :func:`doe_runs` of
+    ``doe`` (``bond``'s deck; the fork's and Guo's through the build from
+    source, as the study runs them), medians of ``repeats``. Each run is as
+    long as it was in the DOE (an unstable one up to the check that stopped
+    it: its checks are a prefix of the DOE run's), so the mix of cases, steps
+    and contacts is the DOE's, not one case's; a run that does not end as
+    the DOE's did (its verdict, its steps) stops the measurement."""
     study = load_study(config)
-    setup, settings = replace(study.liggghts.setup, bond=bond), study.liggghts.bisection
     as_run = bare = steps = contact_steps = 0.0
     with tempfile.TemporaryDirectory(prefix="liggghts-doe-bare-") as workdir, Worker(workdir) as worker:
+        experiment = Experiment(worker, packaged_maps("vv"), study.material, study.liggghts.setup_of(bond), study.liggghts.bisection)
+        settings = experiment.settings
 
-        def cpu(case: Case, dt: float, steps: int, schedule: dict) -> float:
-            request = run_request(case, dt, steps, ke_tolerance=settings.ke_tolerance, energy=settings.energy, **schedule)
-            return statistics.median(worker.run(request).cpu_s for _ in range(repeats))
+        def cpu(results: list) -> float:
+            failed = [r for r in results if r.verdict in ("error", "timeout")]
+            if failed:
+                raise SystemExit(f"a DOE run measured again ended in {failed[0].verdict}: {failed[0].reason}")
+            return statistics.median(r.cpu_s for r in results)
 
         for run in doe_runs(doe, runs).itertuples():
-            fiber = setup.fiber(study.material, run.youngs_modulus, run.beta, run.damping_mass)
-            case = Case.of(setup, fiber, run.velocity, run.geometry)
+            case = Case.of(experiment.setup, experiment.fiber(run.youngs_modulus, run.beta, run.damping_mass), run.velocity, run.geometry)
             after = run.total_steps - case.approach_steps(run.dt)
             if after < 2:  # stopped before contact: no step in contact to measure
                 continue
-            damped = run.beta > 0
-            checked = {
-                "chunk": settings.chunk,
-                "chunk_growth": settings.chunk_growth if damped else 1.0,
-                "chunk_max": settings.chunk_max if damped else None,
-            }
-            one_chunk = {"chunk": run.total_steps}
-            as_run += cpu(case, run.dt, after, checked)
-            bare += cpu(case, run.dt, after, one_chunk) - cpu(case, run.dt, 1, one_chunk)
+            again = [experiment.run(case, run.dt, after) for _ in range(repeats)]
+            if any(r.steps != run.total_steps or r.stable != run.stable for r in again):
+                r = again[0]
+                raise SystemExit(
+                    f"the DOE's run at dt = {run.dt:g} s ({run.geometry}, E = {run.youngs_modulus:g}, beta = {run.beta:g}) ran "
+                    f"{r.steps} steps, {r.verdict}, again; in the DOE {run.total_steps}, {'stable' if run.stable else 'unstable'}"
+                )
+            one_chunk = {"chunk": run.total_steps, "ke_tolerance": settings.ke_tolerance, "energy": settings.energy}
+            chunk = cpu([worker.run(run_request(case, run.dt, after, **one_chunk)) for _ in range(repeats)])
+            short = cpu([worker.run(run_request(case, run.dt, 1, **one_chunk)) for _ in range(repeats)])
+            as_run += cpu(again)
+            bare += chunk - short
             steps += run.total_steps
             contact_steps += after - 1
+    if not contact_steps:
+        raise SystemExit(f"none of the {runs} DOE runs sampled reached contact: nothing to measure")
     return 1e6 * as_run / steps, 1e6 * bare / contact_steps
 
 

@@ -209,7 +209,12 @@ def main(argv=None) -> int:
         print("the costliest rules:")
         print(costs.head(12).to_string(float_format=lambda v: f"{v:.1f}"))
         if any((workdir / "results" / "liggghts").glob("*/doe.csv")):
-            config = workdir / (args.configfile or ("quick.yaml" if args.quick else "config/config.yaml"))
+            # the study file Snakemake read: the user's (from where they ran this), else the scratch copy's
+            config = workdir / "config" / "config.yaml"
+            if args.quick:
+                config = workdir / "quick.yaml"
+            elif args.configfile:
+                config = Path(args.configfile).resolve()
             liggghts_doe(workdir, costs, config, args.quick)
             if args.baseline:
                 from fiberdt.study.config import load_study

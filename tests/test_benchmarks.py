@@ -62,3 +62,39 @@ def test_study_benchmark_quick_mode():
     bare = figure(r"bare-simulator limit \(the same runs as one chunk, physics only\): (-?[\d.]+) us per step", out)
     assert as_run > 0 and bare < 2 * as_run
     assert figure(r"shards of every bond \((\d+) jobs\)", out) >= 1
+
+
+def test_the_doe_runs_sampled_are_spread_over_every_run_of_every_bisection():
+    """``doe_runs`` (the bare-simulator limit's sample): every run of the
+    verdict histories, in order, none that ran no step, each with its point."""
+    import importlib.util
+    import json
+
+    import pandas as pd
+
+    spec = importlib.util.spec_from_file_location("liggghts_benchmark", REPO / "benchmarks" / "liggghts.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    history = [
+        [
+            {"dt": 1e-8, "stable": True, "steps": 520},
+            {"dt": 2e-8, "stable": False, "steps": 140},
+            {"dt": 3e-8, "stable": False, "steps": 0},
+        ],
+        [{"dt": 4e-8, "stable": True, "steps": 8001}, {"dt": 5e-8, "stable": False, "steps": 3740}],
+    ]
+    doe = pd.DataFrame(
+        {
+            "damping_mass": ["full", "effective"],
+            "youngs_modulus": [1e9, 2e9],
+            "beta": [0.0, 50.0],
+            "velocity": [1.0, 100.0],
+            "geometry": ["head_on", "oblique"],
+            "verdict_history": [json.dumps(h) for h in history],
+        }
+    )
+    every = bench.doe_runs(doe, 10)
+    assert list(every.dt) == [1e-8, 2e-8, 4e-8, 5e-8] and list(every.total_steps) == [520, 140, 8001, 3740]
+    assert list(every.stable) == [True, False, True, False] and list(every.geometry) == ["head_on", "head_on", "oblique", "oblique"]
+    sample = bench.doe_runs(doe, 2)
+    assert len(sample) == 2 and set(sample.dt) <= set(every.dt) and sample.dt.is_unique
