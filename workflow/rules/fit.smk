@@ -23,7 +23,6 @@ rule fit:
     params:
         **STUDY.params("fit"),
         does=lambda wc: STUDY.fit_inputs(wc.method, wc.system),
-        damping_masses=list(STUDY.damping_masses),
         grid=lambda wc: STUDY.doe_grid(wc.method),
         fitted_as=lambda wc: STUDY.method(wc.method).fitted_as,
         per_geometry=lambda wc: STUDY.is_liggghts(wc.method),

@@ -12,9 +12,12 @@ from fiberdt.workflow.logs import log_to
 log = log_to(snakemake.log[0])
 wc = snakemake.wildcards
 params = snakemake.params
-for damping_mass, alpha_path, residual_path in zip(params.damping_masses, snakemake.output.alpha, snakemake.output.residuals, strict=True):
+# params.does: each damping convention's DOE tables, in the order of the outputs
+for (damping_mass, does), alpha_path, residual_path in zip(
+    params.does.items(), snakemake.output.alpha, snakemake.output.residuals, strict=True
+):
     tables, residuals = [], []
-    for path in params.does[damping_mass]:
+    for path in does:
         try:
             doe = read_table(path, ["youngs_modulus", "beta", "dt_crit", "dt_guo", "damping_mass", *params.grid])
             doe = doe[doe.damping_mass == damping_mass]

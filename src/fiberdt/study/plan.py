@@ -557,10 +557,9 @@ class Study:
         statsmodels' imports, costs more than a fit); a system the study does
         not fit is refused."""
         groups = self.method(method).groups
-        inputs = {dm: groups[(system, dm)] for dm in self.damping_masses if (system, dm) in groups}
-        if not inputs:
+        if not any(fitted == system for fitted, _ in groups):
             raise ValueError(f"the study has no {method} fit for system {system}")
-        return inputs
+        return {dm: groups[(system, dm)] for dm in self.damping_masses}
 
     def fit_input_files(self, method: str, system: str) -> list[str]:
         """Every DOE table of :meth:`fit_inputs`, once each (the fit job's inputs)."""
